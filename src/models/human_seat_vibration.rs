@@ -1,15 +1,22 @@
 //! `HumanSeatVibration`: a seated occupant on a seat on a vertical shaker.
 //!
-//! First occupant: the analytical models of thesis §3.5 (Table 3.2).
+//! Two occupants: the analytical models of thesis §3.5 (Table 3.2), and the
+//! planar multibody occupant with a segmented spine on a multibody seat
+//! (thesis Chapters 2–4, `crate::vibration::occupant`).
 
 use crate::fmi2::model::{
     Access, Causality, DefaultExperiment, EnumerationType, FmuModel, InputRates, ModelError, ModelInfo, Variability,
     Variable,
 };
 use crate::vibration::analytical::{AnalyticalOccupant, Parameters, Seat};
-use std::path::Path;
+use crate::vibration::multibody::FloorInput;
+use crate::vibration::occupant::Configuration;
+use crate::vibration::planar::Vec2;
+use crate::vibration::seat::SeatData;
+use crate::vibration::simulation::SeatedVibration;
+use std::path::{Path, PathBuf};
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct HumanSeatVibration {
     occupant_model: i32,
     seat_type: i32,
@@ -17,17 +24,42 @@ pub struct HumanSeatVibration {
     gravity_m_per_s2: f64,
     max_step_s: f64,
     floor_acc_z: f64,
+    floor_acc_x: f64,
+    floor_pitch_acc: f64,
     occupant: AnalyticalOccupant,
+    /// The multibody occupant's configuration and, once initialized, its simulation.
+    config: Configuration,
+    suspension: i32,
+    suspension_stiffness_n_per_m: f64,
+    suspension_damping_n_s_per_m: f64,
+    cushion_thickness_m: f64,
+    resources: Option<PathBuf>,
+    multibody: Option<Box<SeatedVibration>>,
 }
 
 const OCCUPANT_ANALYTICAL: i32 = 1;
+const OCCUPANT_MULTIBODY: i32 = 2;
+const SUSPENSION_RIGID: i32 = 1;
+const SUSPENSION_SPRING_DAMPER: i32 = 2;
 const SEAT_RIGID: i32 = 1;
 const SEAT_STANDARD: i32 = 2;
 
 static OCCUPANT_MODEL: EnumerationType = EnumerationType {
     name: "OccupantModel",
     description: "Which occupant model carries the seat loads",
-    items: &[(OCCUPANT_ANALYTICAL, "analytical", "Pelvis and upper body as one mass on spring-dampers (thesis 3.5)")],
+    items: &[
+        (OCCUPANT_ANALYTICAL, "analytical", "Pelvis and upper body as one mass on spring-dampers (thesis 3.5)"),
+        (OCCUPANT_MULTIBODY, "multibody", "Planar multibody occupant with every lumbar and thoracic vertebra, on a multibody seat (thesis Ch. 2-4)"),
+    ],
+};
+
+static SUSPENSION: EnumerationType = EnumerationType {
+    name: "Suspension",
+    description: "How the seat is mounted on the floor (multibody occupant on the standard car seat)",
+    items: &[
+        (SUSPENSION_RIGID, "rigid", "Seat bolted to the floor (the thesis's reference, 6.2)"),
+        (SUSPENSION_SPRING_DAMPER, "spring_damper", "Vertical spring and damper between seat and floor (thesis 6.2)"),
+    ],
 };
 
 static SEAT_TYPE: EnumerationType = EnumerationType {
@@ -53,10 +85,47 @@ impl HumanSeatVibration {
     fn sync(&mut self) {
         self.occupant.parameters = self.parameters;
         self.occupant.seat = self.seat();
+        self.config.suspension = (self.suspension == SUSPENSION_SPRING_DAMPER)
+            .then_some((self.suspension_stiffness_n_per_m, self.suspension_damping_n_s_per_m));
+        self.config.cushion_thickness_m = Some(self.cushion_thickness_m);
+        self.config.gravity_m_per_s2 = self.gravity_m_per_s2;
+    }
+
+    /// The seat data file for `seat.type`: from the FMU's resources, where a
+    /// user may replace it with a measured seat, else the built-in copy.
+    fn seat_data(&self) -> Result<SeatData, String> {
+        let (file, built_in) = if self.seat_type == SEAT_RIGID {
+            ("rigid_seat.xml", include_str!("../../fmu/HumanSeatVibration/resources/rigid_seat.xml"))
+        } else {
+            ("standard_car_seat.xml", include_str!("../../fmu/HumanSeatVibration/resources/standard_car_seat.xml"))
+        };
+        match self.resources.as_ref().map(|r| r.join(file)).filter(|p| p.exists()) {
+            Some(path) => SeatData::read(&path),
+            None => SeatData::parse(built_in),
+        }
+    }
+
+    fn multibody(&self) -> Option<&SeatedVibration> {
+        self.multibody.as_deref()
+    }
+
+    /// A multibody quantity, 0 while the analytical occupant is in use.
+    fn mb(&self, f: impl Fn(&SeatedVibration) -> f64) -> f64 {
+        self.multibody().map_or(0.0, f)
+    }
+
+    fn spine(&self, level: usize, component: usize) -> f64 {
+        self.mb(|s| s.spinal_load(level)[component])
+    }
+
+    fn floor_input(&self) -> FloorInput {
+        FloorInput { acc: Vec2::new(self.floor_acc_x, self.floor_acc_z), pitch_acc: self.floor_pitch_acc }
     }
 }
 
 const VR_FLOOR_ACC_Z: u32 = 100;
+const VR_FLOOR_ACC_X: u32 = 101;
+const VR_FLOOR_PITCH_ACC: u32 = 102;
 
 macro_rules! real {
     ($vr:expr, $name:expr, $causality:ident, $variability:ident, $unit:expr, $min:expr, $max:expr, $start:expr,
@@ -119,7 +188,42 @@ macro_rules! calculated {
     };
 }
 
-static VARIABLES: [Variable<HumanSeatVibration>; 17] = [
+
+macro_rules! input {
+    ($vr:expr, $name:expr, $unit:expr, $field:ident, $description:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            description: $description,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            access: Access::Real { get: |m| m.$field, set: Some(|m, v| m.$field = v), unit: $unit, display_unit: None, min: Some(-1000.0), max: Some(1000.0), start: Some(0.0) },
+            source: "",
+            depends_on: None,
+        }
+    };
+}
+
+/// The table, with the force x / force z / moment of every spinal level appended
+/// (thesis Figure 4.7: +F_x anterior shear, +F_z tension, -F_z compression).
+macro_rules! variable_table {
+    ([$($v:expr),* $(,)?] spine [$(spine!($vr:expr, $i:expr, $level:literal)),* $(,)?]) => {
+        [$($v,)* $(
+            output!($vr, concat!("spine.", $level, ".force_x"), "N", |m| m.spine($i, 0),
+                concat!("Anterior (+) / posterior (-) shear force at ", $level, " (multibody)")),
+            output!($vr + 1, concat!("spine.", $level, ".force_z"), "N", |m| m.spine($i, 1),
+                concat!("Axial force at ", $level, ", tension positive, compression negative (multibody)")),
+            output!($vr + 2, concat!("spine.", $level, ".moment_y"), "N.m", |m| m.spine($i, 2),
+                concat!("Flexion (+) / extension (-) moment at ", $level, " (multibody)")),
+        )*]
+    };
+}
+
+const N_VARIABLES: usize = 17 + 11 + 16 + 3 * 21;
+
+static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!([
+
     enumeration!(1, "occupant.model", OCCUPANT_MODEL, OCCUPANT_ANALYTICAL, occupant_model,
         "Occupant model", "thesis 3.5"),
     enumeration!(2, "seat.type", SEAT_TYPE, SEAT_STANDARD, seat_type,
@@ -158,13 +262,13 @@ static VARIABLES: [Variable<HumanSeatVibration>; 17] = [
         source: "",
         depends_on: None,
     },
-    output!(200, "pelvis.acc_z", "m/s2", |m| m.occupant.pelvis_acceleration(),
+    output!(200, "pelvis.acc_z", "m/s2", |m| m.multibody().map_or(m.occupant.pelvis_acceleration(), |s| s.pelvis_acceleration().y),
         "Vertical absolute acceleration of the pelvis (up positive)"),
-    output!(201, "pelvis.rel_disp_z", "m", |m| m.occupant.state.z_m,
+    output!(201, "pelvis.rel_disp_z", "m", |m| m.multibody().map_or(m.occupant.state.z_m, |s| s.pelvis_motion_z().0),
         "Vertical pelvis displacement relative to the seat frame, from the static equilibrium (up positive)"),
-    output!(202, "pelvis.rel_vel_z", "m/s", |m| m.occupant.state.z_dot_m_per_s,
+    output!(202, "pelvis.rel_vel_z", "m/s", |m| m.multibody().map_or(m.occupant.state.z_dot_m_per_s, |s| s.pelvis_motion_z().1),
         "Vertical pelvis velocity relative to the seat frame (up positive)"),
-    output!(203, "seat.force_z", "N", |m| m.occupant.seat_force(m.gravity_m_per_s2),
+    output!(203, "seat.force_z", "N", |m| m.multibody().map_or(m.occupant.seat_force(m.gravity_m_per_s2), |s| -(s.surface_force(0) + s.surface_force(1)).y),
         "Vertical force of the seat on the occupant, static weight included (up positive)"),
     calculated!(300, "seat.support.stiffness", "N/m", |m| m.parameters.support(m.seat()).0,
         "Stiffness of the single spring carrying the pelvis (k_p, or k_tot on the standard car seat)"),
@@ -172,7 +276,71 @@ static VARIABLES: [Variable<HumanSeatVibration>; 17] = [
         "Damping of the single damper carrying the pelvis (c_p, or c_tot on the standard car seat)"),
     calculated!(302, "seat_to_pelvis.natural_frequency", "Hz", |m| m.parameters.natural_frequency_hz(m.seat()),
         "Undamped natural frequency sqrt(k/m_p)/(2 pi) of the pelvis on its support"),
-];
+
+    parameter!(10, "occupant.mass", Fixed, "kg", [30.0, 150.0], 75.7, config.occupant_mass_kg,
+        "Body mass of the multibody occupant (segment masses scale with it)", "thesis 4.2.1 (RAMSIS 50th percentile male); scaling as thesis 7.4 asks"),
+    parameter!(11, "occupant.stature", Fixed, "m", [1.4, 2.1], 1.74, config.stature_m,
+        "Standing height of the multibody occupant (segment lengths scale with it)", "thesis 4.2.1"),
+    parameter!(12, "occupant.muscle.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.muscle_stiffness_factor,
+        "Factor on the muscle reflex stiffness of spine and neck joints", "thesis 4.2.3 (muscle reflex stiffness); values in the parameter table"),
+    parameter!(13, "seat.cushion.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.cushion_stiffness_factor,
+        "Factor on the cushion's foam-and-frame forces (multibody occupant)", "thesis 6.2 (stiffness x0.5 and x2, Table 6.2)"),
+    parameter!(14, "seat.backrest.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.backrest_stiffness_factor,
+        "Factor on the backrest's foam-and-frame forces (multibody occupant)", "thesis 6.2 (Table 6.2)"),
+    parameter!(15, "seat.cushion.damping_added", Fixed, "N.s/m", [0.0, 1.0e5], 0.0, config.cushion_damping_n_s_per_m,
+        "Velocity-proportional cushion damping added to the foam's own, in all, shared over the contact area (multibody)",
+        "thesis 6.2 (1500/3000/6000 N.s/m, Table 6.2)"),
+    parameter!(16, "seat.cushion.thickness", Fixed, "m", [0.02, 0.3], 0.10, cushion_thickness_m,
+        "Foam thickness of the car seat's cushion; deflections scale with it at equal strain (multibody)", "seat data file (standard_car_seat.xml)"),
+    parameter!(17, "seat.backrest.angle_change", Fixed, "rad", [-0.35, 0.35], 0.0, config.backrest_angle_change_rad,
+        "Backrest recline added to the seat data's angle, backward positive (multibody)", "thesis 3.2 angles in the seat data files"),
+    enumeration!(18, "seat.suspension", SUSPENSION, SUSPENSION_RIGID, suspension,
+        "Seat mounting: rigid or on a spring and damper (multibody occupant, standard car seat)", "thesis 6.2"),
+    parameter!(19, "seat.suspension.stiffness", Fixed, "N/m", [100.0, 1.0e7], 1.0e4, suspension_stiffness_n_per_m,
+        "Suspension spring between seat and floor", "thesis 6.2 (1e4 and 1e3 N/m, Table 6.2)"),
+    parameter!(20, "seat.suspension.damping", Fixed, "N.s/m", [0.0, 1.0e5], 2750.0, suspension_damping_n_s_per_m,
+        "Suspension damper between seat and floor", "thesis 6.2 (critical 2750 N.s/m; 1375/2750/5500, Table 6.2)"),
+
+    input!(101, "floor.acc_x", "m/s2", floor_acc_x, "Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)"),
+    input!(102, "floor.pitch_acc", "rad/s2", floor_pitch_acc, "Pitch acceleration of the floor about the seat reference point, nose down positive (multibody occupant)"),
+    output!(204, "pelvis.acc_x", "m/s2", |m| m.mb(|s| s.pelvis_acceleration().x), "Fore-aft absolute acceleration of the pelvis (multibody; 0 for the analytical occupant)"),
+    output!(205, "T1.acc_z", "m/s2", |m| m.mb(|s| s.t1_acceleration().y), "Vertical absolute acceleration at the T1 spinous process (multibody)"),
+    output!(206, "T1.acc_x", "m/s2", |m| m.mb(|s| s.t1_acceleration().x), "Fore-aft absolute acceleration at the T1 spinous process (multibody)"),
+    output!(207, "head.acc_z", "m/s2", |m| m.mb(|s| s.head_acceleration().y), "Vertical absolute acceleration at the top of the head (multibody)"),
+    output!(208, "head.acc_x", "m/s2", |m| m.mb(|s| s.head_acceleration().x), "Fore-aft absolute acceleration at the top of the head (multibody)"),
+    output!(209, "seat.surface.acc_z", "m/s2", |m| m.mb(|s| s.seat_surface_acceleration_z()),
+        "Vertical acceleration of the buttocks-cushion interface under the ischial tuberosities, the sit-bar's place (multibody)"),
+    output!(210, "seat.mount.force_x", "N", |m| m.mb(|s| s.mounting().0.x), "Fore-aft force of the floor on the seat mounting (multibody)"),
+    output!(211, "seat.mount.force_z", "N", |m| m.mb(|s| s.mounting().0.y), "Vertical force of the floor on the seat mounting, static weight included (multibody)"),
+    output!(212, "seat.mount.moment_y", "N.m", |m| m.mb(|s| s.mounting().1), "Pitch moment of the floor on the seat about the seat reference point (multibody)"),
+    output!(213, "seat.cushion.force_x", "N", |m| m.mb(|s| s.surface_force(0).x), "Fore-aft force of the occupant on the cushion (multibody)"),
+    output!(214, "seat.cushion.force_z", "N", |m| m.mb(|s| s.surface_force(0).y), "Vertical force of the occupant on the cushion, down negative (multibody)"),
+    output!(215, "seat.backrest.force_x", "N", |m| m.mb(|s| s.surface_force(1).x), "Fore-aft force of the occupant on the backrest, rearward negative (multibody)"),
+    output!(216, "seat.backrest.force_z", "N", |m| m.mb(|s| s.surface_force(1).y), "Vertical force of the occupant on the backrest (multibody)"),
+    output!(217, "floor.feet.force_z", "N", |m| m.mb(|s| s.surface_force(2).y), "Vertical force of the feet on the floor, down negative (multibody)"),
+] spine [
+    spine!(400, 0, "L5S1"),
+    spine!(403, 1, "L4L5"),
+    spine!(406, 2, "L3L4"),
+    spine!(409, 3, "L2L3"),
+    spine!(412, 4, "L1L2"),
+    spine!(415, 5, "T12L1"),
+    spine!(418, 6, "T11T12"),
+    spine!(421, 7, "T10T11"),
+    spine!(424, 8, "T9T10"),
+    spine!(427, 9, "T8T9"),
+    spine!(430, 10, "T7T8"),
+    spine!(433, 11, "T6T7"),
+    spine!(436, 12, "T5T6"),
+    spine!(439, 13, "T4T5"),
+    spine!(442, 14, "T3T4"),
+    spine!(445, 15, "T2T3"),
+    spine!(448, 16, "T1T2"),
+    spine!(451, 17, "C7T1"),
+    spine!(454, 18, "C4C5"),
+    spine!(457, 19, "C2C3"),
+    spine!(460, 20, "C0C1"),
+]);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "HumanSeatVibration",
@@ -193,9 +361,18 @@ impl FmuModel for HumanSeatVibration {
         &VARIABLES
     }
 
-    fn new(_resources: Option<&Path>) -> Result<Self, String> {
+    fn new(resources: Option<&Path>) -> Result<Self, String> {
         let parameters = Parameters::default();
         Ok(HumanSeatVibration {
+            floor_acc_x: 0.0,
+            floor_pitch_acc: 0.0,
+            config: Configuration::default(),
+            suspension: SUSPENSION_RIGID,
+            suspension_stiffness_n_per_m: 1.0e4,
+            suspension_damping_n_s_per_m: 2750.0,
+            cushion_thickness_m: 0.10,
+            resources: resources.map(Path::to_path_buf),
+            multibody: None,
             occupant_model: OCCUPANT_ANALYTICAL,
             seat_type: SEAT_STANDARD,
             parameters,
@@ -208,17 +385,33 @@ impl FmuModel for HumanSeatVibration {
 
     /// The analytical models are written about the static equilibrium, so the
     /// settled state is zero relative motion.
+    /// The multibody occupant settles into the seat here (thesis 4.2.3).
     fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
         self.sync();
         self.occupant.state = Default::default();
+        self.multibody = None;
+        if self.occupant_model == OCCUPANT_MULTIBODY {
+            let seat = self.seat_data().map_err(ModelError::Error)?;
+            let mut sim = SeatedVibration::new(&seat, &self.config).map_err(|e| ModelError::Error(format!("settling the occupant into the {}: {e}", seat.name)))?;
+            sim.input = self.floor_input();
+            self.multibody = Some(Box::new(sim));
+        }
         Ok(())
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.max_step_s.min(self.occupant.accurate_step())
+        match self.multibody() {
+            Some(sim) => self.max_step_s.min(sim.stable_step()),
+            None => self.max_step_s.min(self.occupant.accurate_step()),
+        }
     }
 
     fn step(&mut self, h: f64, rates: &InputRates) -> Result<(), ModelError> {
+        let input = self.floor_input();
+        if let Some(sim) = self.multibody.as_mut() {
+            let rate = FloorInput { acc: Vec2::new(rates.rate(VR_FLOOR_ACC_X), rates.rate(VR_FLOOR_ACC_Z)), pitch_acc: rates.rate(VR_FLOOR_PITCH_ACC) };
+            return sim.step(h, input, rate).map_err(ModelError::Discard);
+        }
         self.occupant.step(h, self.floor_acc_z, rates.rate(VR_FLOOR_ACC_Z));
         let s = self.occupant.state;
         if !(s.z_m.is_finite() && s.z_dot_m_per_s.is_finite()) {
@@ -229,12 +422,21 @@ impl FmuModel for HumanSeatVibration {
 
     fn save_state(&self, out: &mut Vec<f64>) {
         out.extend([self.occupant.state.z_m, self.occupant.state.z_dot_m_per_s]);
+        if let Some(sim) = self.multibody() {
+            sim.save_state(out);
+        }
     }
 
     fn load_state(&mut self, input: &mut std::slice::Iter<f64>) -> Result<(), String> {
-        let (Some(z), Some(z_dot), None) = (input.next(), input.next(), input.next()) else {
-            return Err("HumanSeatVibration state must hold exactly 2 values".into());
+        let (Some(z), Some(z_dot)) = (input.next(), input.next()) else {
+            return Err("HumanSeatVibration state must start with the 2 analytical values".into());
         };
+        let rest = input.as_slice();
+        match self.multibody.as_mut() {
+            Some(sim) => sim.load_state(rest)?,
+            None if rest.is_empty() => {}
+            None => return Err(format!("the state holds {} multibody values but this instance has no settled multibody occupant (initialize it with the same parameters first)", rest.len())),
+        }
         if !(z.is_finite() && z_dot.is_finite()) {
             return Err(format!("HumanSeatVibration state holds non-finite values ({z}, {z_dot})"));
         }

@@ -1,0 +1,8 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The rigid seat of the Leuven shaker experiments (thesis 3.2, Figure 3.1a).
+     Surfaces do not deflect; all compliance is the occupant's soft tissue. -->
+<Seat name="rigid seat" rigid="true"
+      source="thesis 3.2: seat pan 9.8 deg above horizontal, backrest 7.3 deg behind vertical, no head restraint">
+  <Cushion angle_deg="9.8" length_m="0.50"/>
+  <Backrest angle_deg="7.3" length_m="0.60"/>
+</Seat>

@@ -1,0 +1,589 @@
+//! A planar multibody system in the frame of a moving floor, MADYMO-style
+//! (thesis §4.2.1): rigid bodies joined by spring–dampers with translational and
+//! rotational resistance ("bushings"), and contact points on bodies that
+//! penetrate seat surfaces. The floor may heave, surge and pitch; bodies are
+//! integrated relative to it, with the inertial loads of its motion.
+//!
+//! State `y = [q, v, φ, φ̇]`: `(x, z, θ)` and their rates for every free body,
+//! then the floor pitch angle and rate.
+
+use super::contact::ContactLaw;
+use super::planar::{cross_y, moment_y, rotate, Pose, Rotation, Vec2};
+
+#[derive(Clone, Debug)]
+pub struct Body {
+    pub name: String,
+    pub mass_kg: f64,
+    pub inertia_kg_m2: f64,
+    /// A fixed body moves with the floor (a rigid seat, a locked suspension).
+    pub fixed: bool,
+    pub pose0: Pose,
+}
+
+/// A spring–damper between two bodies, or a body and the floor (`parent: None`),
+/// with its axes turned `axis_angle` from the parent's (the spine's local axes
+/// of thesis Figure 4.7: x anterior, z along the spine).
+#[derive(Clone, Debug)]
+pub struct Bushing {
+    pub name: String,
+    pub parent: Option<usize>,
+    pub child: usize,
+    pub parent_point: Vec2,
+    pub child_point: Vec2,
+    pub axis_angle: f64,
+    /// `axis_angle` as a rotation.
+    pub axes: Rotation,
+    /// Child angle minus parent angle at which the joint carries no moment.
+    pub neutral_angle: f64,
+    /// Along x, along z (N/m), about y (N·m/rad).
+    pub stiffness: [f64; 3],
+    pub damping: [f64; 3],
+}
+
+/// How a contact point's soft tissue responds (per unit area).
+#[derive(Clone, Debug)]
+pub struct Tissue {
+    pub name: String,
+    pub law: ContactLaw,
+    pub damping_n_s_per_m3: f64,
+}
+
+/// A stretch of a seat surface with its own properties; `laws[t]` and
+/// `damping[t]` are the series combination with tissue `t`.
+#[derive(Clone, Debug)]
+pub struct SurfaceZone {
+    pub from_m: f64,
+    pub to_m: f64,
+    pub width_fraction: f64,
+    pub laws: Vec<ContactLaw>,
+    pub damping_n_s_per_m3: Vec<f64>,
+}
+
+/// A straight seat surface on a body (or the floor): from `origin` along
+/// `tangent` for `length_m`, with `normal` pointing out of the seat.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    pub name: String,
+    pub body: Option<usize>,
+    pub origin: Vec2,
+    pub tangent: Vec2,
+    pub normal: Vec2,
+    pub length_m: f64,
+    pub friction: f64,
+    pub zones: Vec<SurfaceZone>,
+}
+
+#[derive(Clone, Debug)]
+pub struct ContactPoint {
+    pub body: usize,
+    pub point: Vec2,
+    pub area_m2: f64,
+    pub tissue: usize,
+    pub surface: usize,
+}
+
+/// The floor's motion: acceleration of its origin in its own axes, pitch acceleration.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FloorInput {
+    pub acc: Vec2,
+    pub pitch_acc: f64,
+}
+
+/// What each contact point remembers: its deepest penetration in the current
+/// contact (hysteresis) and where its friction spring is relaxed (stick).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ContactMemory {
+    pub d_max: Vec<f64>,
+    pub anchor: Vec<f64>,
+}
+
+/// Contact as it acts while settling (loading curves only, thesis §4.2.3) or
+/// while vibrating.
+#[derive(Clone, Copy)]
+pub enum Hysteresis<'a> {
+    Settling(&'a ContactMemory),
+    Active(&'a ContactMemory),
+}
+
+impl Hysteresis<'_> {
+    fn memory(&self) -> &ContactMemory {
+        match self {
+            Hysteresis::Settling(m) | Hysteresis::Active(m) => m,
+        }
+    }
+}
+
+/// Loads found in one evaluation, for outputs.
+#[derive(Clone, Debug, Default)]
+pub struct Loads {
+    /// Per bushing, in its axes: `[F_x, F_z, M_y]` it carries, positive when the
+    /// child is displaced forward, pulled away, flexed (tension positive).
+    pub bushing: Vec<[f64; 3]>,
+    /// Per body: the resultant of everything but gravity and floor inertia.
+    pub force: Vec<Vec2>,
+    pub moment: Vec<f64>,
+    /// Per surface: force of the occupant on it, in floor axes.
+    pub surface_force: Vec<Vec2>,
+    /// Per contact point: penetration, position along the surface, normal force
+    /// and the friction spring's unclipped force.
+    pub contact: Vec<[f64; 4]>,
+    /// Scratch space of the evaluation, kept to save allocations.
+    kinematics: Kinematics,
+}
+
+/// Friction of skin and clothing on the cover before it slides: a tangential
+/// spring–damper per unit area (N/m per m², N·s/m per m²), limited to μN.
+const STICK_STIFFNESS_N_PER_M3: f64 = 1.0e6;
+const STICK_DAMPING_N_S_PER_M3: f64 = 2.0e3;
+
+#[derive(Clone, Debug)]
+pub struct System {
+    pub bodies: Vec<Body>,
+    pub bushings: Vec<Bushing>,
+    pub tissues: Vec<Tissue>,
+    pub surfaces: Vec<Surface>,
+    pub contacts: Vec<ContactPoint>,
+    pub gravity_m_per_s2: f64,
+    /// Free bodies' offset in `q`; `None` for fixed bodies.
+    dof: Vec<Option<usize>>,
+    n_free: usize,
+}
+
+/// Poses and velocities of all bodies at one state.
+#[derive(Clone, Debug, Default)]
+pub struct Kinematics {
+    pose: Vec<Pose>,
+    rotation: Vec<Rotation>,
+    velocity: Vec<Vec2>,
+    rate: Vec<f64>,
+}
+
+impl Kinematics {
+    fn point(&self, b: usize, local: Vec2) -> Vec2 {
+        self.pose[b].position + self.rotation[b].apply(local)
+    }
+}
+
+impl System {
+    pub fn new(bodies: Vec<Body>, bushings: Vec<Bushing>, tissues: Vec<Tissue>, surfaces: Vec<Surface>, contacts: Vec<ContactPoint>, gravity_m_per_s2: f64) -> System {
+        let mut n_free = 0;
+        let dof = bodies
+            .iter()
+            .map(|b| {
+                (!b.fixed).then(|| {
+                    n_free += 1;
+                    3 * (n_free - 1)
+                })
+            })
+            .collect();
+        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free }
+    }
+
+    pub fn n_dof(&self) -> usize {
+        3 * self.n_free
+    }
+
+    /// Length of the state vector.
+    pub fn n_state(&self) -> usize {
+        2 * self.n_dof() + 2
+    }
+
+    /// Offset of free body `b` in `q`.
+    pub fn dof_of(&self, b: usize) -> Option<usize> {
+        self.dof[b]
+    }
+
+    pub fn body(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    pub fn bushing(&self, name: &str) -> Option<usize> {
+        self.bushings.iter().position(|b| b.name == name)
+    }
+
+    /// The state of every body at its reference pose, at rest.
+    pub fn reference_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.n_state()];
+        for (b, dof) in self.bodies.iter().zip(&self.dof) {
+            if let Some(i) = dof {
+                y[*i..*i + 3].copy_from_slice(&[b.pose0.position.x, b.pose0.position.y, b.pose0.angle]);
+            }
+        }
+        y
+    }
+
+    fn kinematics(&self, y: &[f64]) -> Kinematics {
+        let mut k = Kinematics::default();
+        self.kinematics_into(y, &mut k);
+        k
+    }
+
+    fn kinematics_into(&self, y: &[f64], k: &mut Kinematics) {
+        let nv = self.n_dof();
+        k.pose.clear();
+        k.velocity.clear();
+        k.rate.clear();
+        for (b, dof) in self.bodies.iter().zip(&self.dof) {
+            match dof {
+                Some(i) => {
+                    k.pose.push(Pose { position: Vec2::new(y[*i], y[i + 1]), angle: y[i + 2] });
+                    k.velocity.push(Vec2::new(y[nv + i], y[nv + i + 1]));
+                    k.rate.push(y[nv + i + 2]);
+                }
+                None => {
+                    k.pose.push(b.pose0);
+                    k.velocity.push(Vec2::zeros());
+                    k.rate.push(0.0);
+                }
+            }
+        }
+        k.rotation.clear();
+        k.rotation.extend(k.pose.iter().map(|p| Rotation::new(p.angle)));
+    }
+
+    /// Pose, rotation, velocity and rate of body `b` (the floor for `None`).
+    fn frame(k: &Kinematics, b: Option<usize>) -> (Pose, Rotation, Vec2, f64) {
+        b.map_or((Pose::ORIGIN, Rotation::new(0.0), Vec2::zeros(), 0.0), |i| (k.pose[i], k.rotation[i], k.velocity[i], k.rate[i]))
+    }
+
+    /// Material velocity of the point at frame position `p` on body `b`.
+    fn point_velocity(k: &Kinematics, b: Option<usize>, p: Vec2) -> Vec2 {
+        let (pose, _, v, w) = Self::frame(k, b);
+        v + cross_y(w, p - pose.position)
+    }
+
+    fn apply(loads: &mut Loads, b: Option<usize>, k: &Kinematics, at: Vec2, f: Vec2) {
+        if let Some(i) = b {
+            loads.force[i] += f;
+            loads.moment[i] += moment_y(at - k.pose[i].position, f);
+        }
+    }
+
+    fn bushing_loads(&self, k: &Kinematics, loads: &mut Loads) {
+        for (j, bu) in self.bushings.iter().enumerate() {
+            let (parent, parent_rotation, parent_v, parent_w) = Self::frame(k, bu.parent);
+            let child = k.pose[bu.child];
+            let pa = parent.position + parent_rotation.apply(bu.parent_point);
+            let pc = k.point(bu.child, bu.child_point);
+            let axes = bu.axes.then(parent_rotation);
+            let gap = axes.inverse_apply(pc - pa);
+            let gap_rate = axes.inverse_apply(Self::point_velocity(k, Some(bu.child), pc) - (parent_v + cross_y(parent_w, pa - parent.position)));
+            let bend = child.angle - parent.angle - bu.neutral_angle;
+            let bend_rate = k.rate[bu.child] - parent_w;
+            let [kx, kz, kr] = bu.stiffness;
+            let [cx, cz, cr] = bu.damping;
+            let carried = [kx * gap.x + cx * gap_rate.x, kz * gap.y + cz * gap_rate.y, kr * bend + cr * bend_rate];
+            loads.bushing[j] = carried;
+            let f = axes.apply(Vec2::new(carried[0], carried[1]));
+            Self::apply(loads, Some(bu.child), k, pc, -f);
+            Self::apply(loads, bu.parent, k, pa, f);
+            loads.moment[bu.child] -= carried[2];
+            if let Some(p) = bu.parent {
+                loads.moment[p] += carried[2];
+            }
+        }
+    }
+
+    /// Penetration `d`, position along the surface `s`, point and surface axes.
+    fn contact_geometry(&self, k: &Kinematics, c: &ContactPoint) -> (f64, f64, Vec2, Vec2, Vec2) {
+        let surface = &self.surfaces[c.surface];
+        let (sp, sr, _, _) = Self::frame(k, surface.body);
+        let p = k.point(c.body, c.point);
+        let (t, n) = (sr.apply(surface.tangent), sr.apply(surface.normal));
+        let rel = p - sp.position - sr.apply(surface.origin);
+        (-rel.dot(&n), rel.dot(&t), p, t, n)
+    }
+
+    /// Penetration of every contact point (negative when apart).
+    pub fn penetrations(&self, y: &[f64]) -> Vec<f64> {
+        let k = self.kinematics(y);
+        self.contacts.iter().map(|c| self.contact_geometry(&k, c).0).collect()
+    }
+
+    fn contact_loads(&self, k: &Kinematics, hysteresis: Hysteresis, loads: &mut Loads) {
+        for (i, c) in self.contacts.iter().enumerate() {
+            let (d, s, p, t, n) = self.contact_geometry(k, c);
+            let surface = &self.surfaces[c.surface];
+            if d <= 0.0 || s < 0.0 || s > surface.length_m {
+                continue;
+            }
+            let v = Self::point_velocity(k, Some(c.body), p) - Self::point_velocity(k, surface.body, p);
+            let d_rate = -v.dot(&n);
+            let memory = hysteresis.memory();
+            let d_max = match hysteresis {
+                Hysteresis::Settling(_) => 0.0,
+                Hysteresis::Active(m) => m.d_max[i],
+            };
+            let zones = surface.zones.iter().filter(|z| s >= z.from_m && s <= z.to_m);
+            let wings: f64 = zones.clone().filter(|z| z.width_fraction < 1.0).map(|z| z.width_fraction).sum();
+            let pressure: f64 = zones
+                .map(|z| {
+                    let share = if z.width_fraction < 1.0 { z.width_fraction } else { 1.0 - wings };
+                    share * (z.laws[c.tissue].pressure(d, d_max) + z.damping_n_s_per_m3[c.tissue] * d_rate)
+                })
+                .sum();
+            let normal = pressure.max(0.0) * c.area_m2;
+            let stick = -c.area_m2 * (STICK_STIFFNESS_N_PER_M3 * (s - memory.anchor[i]) + STICK_DAMPING_N_S_PER_M3 * v.dot(&t));
+            let limit = surface.friction * normal;
+            loads.contact[i] = [d, s, normal, stick];
+            let f = normal * n + stick.clamp(-limit, limit) * t;
+            Self::apply(loads, Some(c.body), k, p, f);
+            Self::apply(loads, surface.body, k, p, -f);
+            loads.surface_force[c.surface] -= f;
+        }
+    }
+
+    /// The soft tissue's share of contact point `i`'s penetration rate: its
+    /// compliance over the compliance of tissue and seat in series (1 on a rigid seat).
+    pub fn tissue_share(&self, i: usize, y: &[f64], d_max: &[f64]) -> f64 {
+        let c = &self.contacts[i];
+        let (d, s, ..) = self.contact_geometry(&self.kinematics(y), c);
+        let surface = &self.surfaces[c.surface];
+        let Some(zone) = surface.zones.iter().find(|z| z.width_fraction == 1.0 && s >= z.from_m && s <= z.to_m) else { return 1.0 };
+        if d <= 0.0 {
+            return 1.0;
+        }
+        let (law, tissue, h) = (&zone.laws[c.tissue], &self.tissues[c.tissue].law.loading, 1e-7);
+        let before = if d >= d_max[i] { d - h } else { d_max[i] };
+        let combined = (law.pressure(d, d_max[i]) - law.pressure(d - h, before)) / h;
+        let x = tissue.inverse(law.pressure(d, d_max[i]));
+        let own = (tissue.value(x + h) - tissue.value(x)) / h;
+        (combined / own).clamp(0.0, 1.0)
+    }
+
+    pub fn new_loads(&self) -> Loads {
+        Loads {
+            bushing: vec![[0.0; 3]; self.bushings.len()],
+            force: vec![Vec2::zeros(); self.bodies.len()],
+            moment: vec![0.0; self.bodies.len()],
+            surface_force: vec![Vec2::zeros(); self.surfaces.len()],
+            contact: vec![[0.0; 4]; self.contacts.len()],
+            kinematics: Kinematics::default(),
+        }
+    }
+
+    /// Memory of a contact that starts at state `y`: on the loading curve, no friction preload.
+    pub fn fresh_memory(&self, y: &[f64]) -> ContactMemory {
+        let k = self.kinematics(y);
+        let (d_max, anchor) = self.contacts.iter().map(|c| {
+            let (d, s, ..) = self.contact_geometry(&k, c);
+            (d.max(0.0), s)
+        }).unzip();
+        ContactMemory { d_max, anchor }
+    }
+
+    /// After an accepted step whose end-state loads are `loads`: deepen the
+    /// hysteresis memory, and let friction springs beyond μN slide.
+    pub fn remember(&self, loads: &Loads, memory: &mut ContactMemory) {
+        for (i, c) in self.contacts.iter().enumerate() {
+            let [d, s, normal, stick] = loads.contact[i];
+            if d <= 0.0 || normal <= 0.0 {
+                memory.d_max[i] = 0.0;
+                memory.anchor[i] = s;
+                continue;
+            }
+            memory.d_max[i] = memory.d_max[i].max(d);
+            let limit = self.surfaces[c.surface].friction * normal;
+            if stick.abs() > limit {
+                // Slide the anchor so that the spring carries exactly μN.
+                let excess = (stick.abs() - limit) * stick.signum();
+                memory.anchor[i] -= excess / (c.area_m2 * STICK_STIFFNESS_N_PER_M3);
+            }
+        }
+    }
+
+    /// `dy/dt` at state `y`; `loads` receives the loads found on the way.
+    pub fn derivative(&self, y: &[f64], input: &FloorInput, hysteresis: Hysteresis, dy: &mut [f64], loads: &mut Loads) {
+        let mut k = std::mem::take(&mut loads.kinematics);
+        self.kinematics_into(y, &mut k);
+        loads.force.iter_mut().for_each(|f| *f = Vec2::zeros());
+        loads.moment.iter_mut().for_each(|m| *m = 0.0);
+        loads.surface_force.iter_mut().for_each(|f| *f = Vec2::zeros());
+        loads.contact.iter_mut().for_each(|c| *c = [0.0; 4]);
+        self.bushing_loads(&k, loads);
+        self.contact_loads(&k, hysteresis, loads);
+        let nv = self.n_dof();
+        let (pitch, pitch_rate) = (y[2 * nv], y[2 * nv + 1]);
+        let gravity = rotate(-pitch, Vec2::new(0.0, -self.gravity_m_per_s2));
+        for (b, body) in self.bodies.iter().enumerate() {
+            let Some(i) = self.dof[b] else { continue };
+            let frame_acc = self.frame_acceleration(input, pitch_rate, k.pose[b].position, k.velocity[b]);
+            let acc = loads.force[b] / body.mass_kg + gravity - frame_acc;
+            dy[i..i + 3].copy_from_slice(&y[nv + i..nv + i + 3]);
+            dy[nv + i..nv + i + 3].copy_from_slice(&[acc.x, acc.y, loads.moment[b] / body.inertia_kg_m2 - input.pitch_acc]);
+        }
+        dy[2 * nv] = pitch_rate;
+        dy[2 * nv + 1] = input.pitch_acc;
+        loads.kinematics = k;
+    }
+
+    /// Acceleration, in floor axes, of a point fixed to the floor at `r` plus the
+    /// Coriolis term of a relative velocity `v`.
+    fn frame_acceleration(&self, input: &FloorInput, pitch_rate: f64, r: Vec2, v: Vec2) -> Vec2 {
+        input.acc + cross_y(input.pitch_acc, r) - pitch_rate * pitch_rate * r + 2.0 * cross_y(pitch_rate, v)
+    }
+
+    /// Absolute acceleration (floor axes) of the body-local point `local` of body
+    /// `b`, given the state and its derivative.
+    pub fn point_acceleration(&self, y: &[f64], dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
+        let k = self.kinematics(y);
+        let nv = self.n_dof();
+        let pose = k.pose[b];
+        let rho = rotate(pose.angle, local);
+        let p = pose.position + rho;
+        let (rel_acc, rel_vel) = match self.dof[b] {
+            Some(i) => {
+                let (w, alpha) = (y[nv + i + 2], dy[nv + i + 2]);
+                (Vec2::new(dy[nv + i], dy[nv + i + 1]) + cross_y(alpha, rho) - w * w * rho, k.velocity[b] + cross_y(w, rho))
+            }
+            None => (Vec2::zeros(), Vec2::zeros()),
+        };
+        rel_acc + self.frame_acceleration(input, y[2 * nv + 1], p, rel_vel)
+    }
+
+    /// Frame-axes pose of body `b` at state `y`.
+    pub fn pose(&self, y: &[f64], b: usize) -> Pose {
+        match self.dof[b] {
+            Some(i) => Pose { position: Vec2::new(y[i], y[i + 1]), angle: y[i + 2] },
+            None => self.bodies[b].pose0,
+        }
+    }
+
+    /// Force and moment (about the floor origin) that the floor exerts on the
+    /// bodies attached to it: fixed bodies and bushings to the floor.
+    pub fn floor_reaction(&self, y: &[f64], dy: &[f64], input: &FloorInput, loads: &Loads) -> (Vec2, f64) {
+        let k = self.kinematics(y);
+        let gravity = rotate(-y[2 * self.n_dof()], Vec2::new(0.0, -self.gravity_m_per_s2));
+        let mut force = Vec2::zeros();
+        let mut moment = 0.0;
+        for (b, body) in self.bodies.iter().enumerate().filter(|(_, b)| b.fixed) {
+            let acc = self.point_acceleration(y, dy, input, b, Vec2::zeros());
+            let f = body.mass_kg * (acc - gravity) - loads.force[b];
+            force += f;
+            moment += moment_y(k.pose[b].position, f) + body.inertia_kg_m2 * input.pitch_acc - loads.moment[b];
+        }
+        for (j, bu) in self.bushings.iter().enumerate().filter(|(_, bu)| bu.parent.is_none()) {
+            let [fx, fz, m] = loads.bushing[j];
+            let on_child = -rotate(bu.axis_angle, Vec2::new(fx, fz));
+            force += on_child;
+            moment += moment_y(bu.parent_point, on_child) - m;
+        }
+        (force, moment)
+    }
+}
+
+/// Settling: velocities are bled off at this rate (1/s) until the occupant rests.
+const RELAXATION_RATE_PER_S: f64 = 20.0;
+
+impl System {
+    /// The static equilibrium under gravity nearest `y` (thesis §4.2.3: the model
+    /// is set above the seat and sinks in): damped settling on the loading curves,
+    /// then Newton's method on the static forces. Returns the residual (N or N·m).
+    pub fn settle(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
+        let nv = self.n_dof();
+        let mut integrator = Integrator::new(self);
+        let h = 2.5e-4;
+        for _ in 0..(max_settling_s / h).ceil() as usize {
+            integrator.step(self, y, h, |_| FloorInput::default(), Hysteresis::Settling(memory));
+            self.remember(&integrator.loads, memory);
+            let bleed = (-RELAXATION_RATE_PER_S * h).exp();
+            y[nv..2 * nv].iter_mut().for_each(|v| *v *= bleed);
+            if y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
+                break;
+            }
+        }
+        y[nv..].iter_mut().for_each(|v| *v = 0.0);
+        let residual = self.newton_equilibrium(y, memory, &mut integrator.loads)?;
+        memory.d_max = self.penetrations(y).into_iter().map(|d| d.max(0.0)).collect();
+        Ok(residual)
+    }
+
+    /// Generalized static forces `m a` at positions `q`, at rest, level floor.
+    fn static_residual(&self, y: &[f64], memory: &ContactMemory, loads: &mut Loads, dy: &mut [f64]) -> Vec<f64> {
+        self.derivative(y, &FloorInput::default(), Hysteresis::Settling(memory), dy, loads);
+        let nv = self.n_dof();
+        let mut r = vec![0.0; nv];
+        for (b, body) in self.bodies.iter().enumerate() {
+            if let Some(i) = self.dof[b] {
+                r[i] = body.mass_kg * dy[nv + i];
+                r[i + 1] = body.mass_kg * dy[nv + i + 1];
+                r[i + 2] = body.inertia_kg_m2 * dy[nv + i + 2];
+            }
+        }
+        r
+    }
+
+    fn newton_equilibrium(&self, y: &mut [f64], memory: &ContactMemory, loads: &mut Loads) -> Result<f64, String> {
+        let nv = self.n_dof();
+        let mut dy = vec![0.0; self.n_state()];
+        let norm = |r: &[f64]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut r = self.static_residual(y, memory, loads, &mut dy);
+        for _ in 0..50 {
+            if norm(&r) < 1e-7 {
+                return Ok(norm(&r));
+            }
+            let mut jacobian = nalgebra::DMatrix::<f64>::zeros(nv, nv);
+            for j in 0..nv {
+                let (saved, dq) = (y[j], 1e-7);
+                y[j] = saved + dq;
+                let rp = self.static_residual(y, memory, loads, &mut dy);
+                y[j] = saved;
+                for i in 0..nv {
+                    jacobian[(i, j)] = (rp[i] - r[i]) / dq;
+                }
+            }
+            let rhs = -nalgebra::DVector::from_column_slice(&r);
+            let step = jacobian.lu().solve(&rhs).ok_or("the static equilibrium has a singular stiffness (a body is unsupported)")?;
+            let start: Vec<f64> = y[..nv].to_vec();
+            let mut fraction = 1.0;
+            loop {
+                for i in 0..nv {
+                    y[i] = start[i] + fraction * step[i];
+                }
+                let trial = self.static_residual(y, memory, loads, &mut dy);
+                if norm(&trial) < norm(&r) || fraction < 1e-4 {
+                    r = trial;
+                    break;
+                }
+                fraction *= 0.5;
+            }
+        }
+        Err(format!("the static equilibrium did not converge: largest residual force {:.3e} N", norm(&r)))
+    }
+}
+
+/// Classical Runge–Kutta on a `System`, with buffers kept between steps.
+#[derive(Clone, Debug)]
+pub struct Integrator {
+    k: [Vec<f64>; 4],
+    stage: Vec<f64>,
+    pub loads: Loads,
+}
+
+impl Integrator {
+    pub fn new(system: &System) -> Integrator {
+        let n = system.n_state();
+        Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads() }
+    }
+
+    /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`.
+    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, hysteresis: Hysteresis) {
+        let [k1, k2, k3, k4] = &mut self.k;
+        system.derivative(y, &input(0.0), hysteresis, k1, &mut self.loads);
+        for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {
+            *s = yi + 0.5 * h * ki;
+        }
+        system.derivative(&self.stage, &input(0.5 * h), hysteresis, k2, &mut self.loads);
+        for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k2.iter())) {
+            *s = yi + 0.5 * h * ki;
+        }
+        system.derivative(&self.stage, &input(0.5 * h), hysteresis, k3, &mut self.loads);
+        for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k3.iter())) {
+            *s = yi + h * ki;
+        }
+        system.derivative(&self.stage, &input(h), hysteresis, k4, &mut self.loads);
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+}

@@ -1,0 +1,257 @@
+//! The shaker experiment in time (thesis §4.2.3): settle the occupant into the
+//! seat, then integrate under floor motion and report what the accelerometers,
+//! the spine and the seat mounting see.
+
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads};
+use super::occupant::{Configuration, SeatedOccupant};
+use super::planar::{rotate, Vec2};
+use super::seat::SeatData;
+
+#[derive(Clone, Debug)]
+pub struct SeatedVibration {
+    pub occupant: SeatedOccupant,
+    /// Multibody state `[q, v, φ, φ̇]`.
+    pub y: Vec<f64>,
+    pub memory: ContactMemory,
+    /// Floor input at the current time.
+    pub input: FloorInput,
+    integrator: Integrator,
+    dy: Vec<f64>,
+    loads: Loads,
+    /// The settled state.
+    settled: Vec<f64>,
+    /// Largest static residual force after settling (N).
+    pub settling_residual_n: f64,
+}
+
+/// Settling time allowed before Newton's method takes over (s).
+const SETTLING_S: f64 = 3.0;
+/// Posture corrections: each shrinks the spine's deviation from the reference ~10×.
+const POSTURE_ITERATIONS: usize = 3;
+/// Stability of classical RK4: `|λ h| ≲ 2.6` for the fastest bushing mode.
+const RK4_STABLE: f64 = 2.4;
+
+impl SeatedVibration {
+    pub fn new(seat: &SeatData, config: &Configuration) -> Result<SeatedVibration, String> {
+        let mut occupant = SeatedOccupant::new(seat, config);
+        let mut y = occupant.system.reference_state();
+        let mut memory = occupant.system.fresh_memory(&y);
+        let settling_residual_n = Self::hold_posture(&mut occupant, &mut y, &mut memory)?;
+        let system = &occupant.system;
+        let integrator = Integrator::new(system);
+        let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
+        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, settling_residual_n };
+        sim.update_outputs();
+        Ok(sim)
+    }
+
+    /// Settle, with the muscles holding the reference spinal posture (§4.2.3):
+    /// each spinal joint's neutral angle moves until the settled spine bends as
+    /// the reference posture does, so its stiffness then carries the static load.
+    fn hold_posture(occupant: &mut SeatedOccupant, y: &mut [f64], memory: &mut ContactMemory) -> Result<f64, String> {
+        let reference: Vec<f64> = occupant.spine.iter().map(|&j| occupant.system.bushings[j].neutral_angle).collect();
+        for _ in 0..POSTURE_ITERATIONS {
+            // Only the last equilibrium must converge; the ones before steer the posture.
+            let _ = occupant.system.settle(y, memory, SETTLING_S);
+            let system = &mut occupant.system;
+            for (&j, bend_ref) in occupant.spine.iter().zip(&reference) {
+                let b = &system.bushings[j];
+                let parent = b.parent.map_or(0.0, |p| system.pose(y, p).angle);
+                let bend = system.pose(y, b.child).angle - parent;
+                system.bushings[j].neutral_angle += bend_ref - bend;
+            }
+        }
+        occupant.system.settle(y, memory, SETTLING_S)
+    }
+
+    /// The largest step RK4 stays stable with: the fastest bushing's
+    /// `ω + 2ζω`, from its stiffness, damping and the lighter of its bodies.
+    pub fn stable_step(&self) -> f64 {
+        let s = &self.occupant.system;
+        let fastest = s
+            .bushings
+            .iter()
+            .flat_map(|b| {
+                let inv_mass = 1.0 / s.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].mass_kg);
+                let inv_inertia = 1.0 / s.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].inertia_kg_m2);
+                (0..3).map(move |i| {
+                    let inv = if i < 2 { inv_mass } else { inv_inertia };
+                    // Neighbouring joints in a chain double the effective stiffness.
+                    (2.0 * b.stiffness[i] * inv).sqrt() + 2.0 * b.damping[i] * inv
+                })
+            })
+            .fold(0.0, f64::max);
+        RK4_STABLE / fastest
+    }
+
+    /// Advance by `h` with the floor input `input + rate·τ`.
+    pub fn step(&mut self, h: f64, input: FloorInput, rate: FloorInput) -> Result<(), String> {
+        let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
+        let system = &self.occupant.system;
+        self.integrator.step(system, &mut self.y, h, at, Hysteresis::Active(&self.memory));
+        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+            return Err(format!("the multibody state became non-finite (component {i})"));
+        }
+        self.input = at(h);
+        self.update_outputs();
+        self.occupant.system.remember(&self.loads, &mut self.memory);
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        let system = &self.occupant.system;
+        system.derivative(&self.y, &self.input, Hysteresis::Active(&self.memory), &mut self.dy, &mut self.loads);
+    }
+
+    /// Absolute acceleration, floor axes, of a body-local site.
+    pub fn acceleration(&self, body: usize, site: Vec2) -> Vec2 {
+        self.occupant.system.point_acceleration(&self.y, &self.dy, &self.input, body, site)
+    }
+
+    /// Vertical displacement of the pelvis from its settled position and its velocity, relative to the floor.
+    pub fn pelvis_motion_z(&self) -> (f64, f64) {
+        let s = &self.occupant.system;
+        let z = s.pose(&self.y, self.occupant.pelvis).position.y - s.pose(&self.settled, self.occupant.pelvis).position.y;
+        let v = self.y[s.n_dof() + s.dof_of(self.occupant.pelvis).expect("the pelvis is free") + 1];
+        (z, v)
+    }
+
+    pub fn pelvis_acceleration(&self) -> Vec2 {
+        self.acceleration(self.occupant.pelvis, Vec2::zeros())
+    }
+
+    pub fn t1_acceleration(&self) -> Vec2 {
+        self.acceleration(self.occupant.t1, self.occupant.t1_site)
+    }
+
+    pub fn head_acceleration(&self) -> Vec2 {
+        self.acceleration(self.occupant.head, self.occupant.head_site)
+    }
+
+    /// Vertical acceleration of the buttocks–cushion interface under the
+    /// ischial tuberosities, where the thesis's sit-bar sat (§3.2): the
+    /// tissue's share of the penetration rate moves with the seat, the foam's
+    /// share with the body.
+    pub fn seat_surface_acceleration_z(&self) -> f64 {
+        let o = &self.occupant;
+        let s = &o.system;
+        let c = &s.contacts[o.ischial_tuberosity];
+        let skin = self.acceleration(c.body, c.point);
+        let surface = &s.surfaces[c.surface];
+        let seat_body = surface.body.unwrap_or(o.pelvis);
+        let surface_pose = s.pose(&self.y, seat_body);
+        let skin_at = s.pose(&self.y, c.body).point(c.point);
+        let on_seat = if surface.body.is_some() { self.acceleration(seat_body, surface_pose.local(skin_at)) } else { self.input.acc };
+        let n = rotate(surface_pose.angle, surface.normal);
+        let share = s.tissue_share(o.ischial_tuberosity, &self.y, &self.memory.d_max);
+        (skin + share * (on_seat - skin).dot(&n) * n).y
+    }
+
+    /// Loads `[F_x, F_z, M_y]` at each spinal level, bottom up (thesis Figure 4.7:
+    /// +F_x anterior shear, +F_z tension, −F_z compression).
+    pub fn spinal_load(&self, level: usize) -> [f64; 3] {
+        self.loads.bushing[self.occupant.spine[level]]
+    }
+
+    /// Force of the occupant on a surface (floor axes, N).
+    pub fn surface_force(&self, surface: usize) -> Vec2 {
+        self.loads.surface_force[surface]
+    }
+
+    /// Force (floor axes) and pitch moment about the seat reference point that
+    /// the floor exerts on the seat through its mounting.
+    pub fn mounting(&self) -> (Vec2, f64) {
+        self.occupant.system.floor_reaction(&self.y, &self.dy, &self.input, &self.loads)
+    }
+
+    /// Number of state values `save_state` writes.
+    pub fn n_state(&self) -> usize {
+        self.y.len() + 2 * self.memory.d_max.len() + 3
+    }
+
+    pub fn save_state(&self, out: &mut Vec<f64>) {
+        out.extend(&self.y);
+        out.extend(&self.memory.d_max);
+        out.extend(&self.memory.anchor);
+        out.extend([self.input.acc.x, self.input.acc.y, self.input.pitch_acc]);
+    }
+
+    pub fn load_state(&mut self, values: &[f64]) -> Result<(), String> {
+        if values.len() != self.n_state() {
+            return Err(format!("the occupant state has {} values, not {}", self.n_state(), values.len()));
+        }
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            return Err(format!("the occupant state holds a non-finite value at {i}"));
+        }
+        let (y, rest) = values.split_at(self.y.len());
+        let (d_max, rest) = rest.split_at(self.memory.d_max.len());
+        let (anchor, input) = rest.split_at(self.memory.anchor.len());
+        self.y.copy_from_slice(y);
+        self.memory.d_max.copy_from_slice(d_max);
+        self.memory.anchor.copy_from_slice(anchor);
+        self.input = FloorInput { acc: Vec2::new(input[0], input[1]), pitch_acc: input[2] };
+        self.update_outputs();
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vibration::occupant::spinal_levels;
+
+    fn seat(name: &str) -> SeatData {
+        SeatData::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/HumanSeatVibration/resources").join(name)).unwrap()
+    }
+
+    fn settled(name: &str) -> SeatedVibration {
+        SeatedVibration::new(&seat(name), &Configuration::default()).unwrap()
+    }
+
+    #[test]
+    fn the_settled_occupant_stays_at_rest_and_the_floor_carries_the_weight() {
+        for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
+            let mut sim = settled(name);
+            assert!(sim.settling_residual_n < 1e-6, "{name}: residual {}", sim.settling_residual_n);
+            let h = sim.stable_step().min(1e-3);
+            for _ in 0..(1.0 / h) as usize {
+                sim.step(h, FloorInput::default(), FloorInput::default()).unwrap();
+            }
+            let (z, v) = sim.pelvis_motion_z();
+            assert!(z.abs() < 1e-6 && v.abs() < 1e-5, "{name}: pelvis drifted {z} m, {v} m/s");
+            let weight = (sim.occupant.occupant_mass_kg + sim.occupant.seat_mass_kg) * 9.81;
+            let carried = sim.mounting().0.y - sim.surface_force(2).y;
+            assert!((carried - weight).abs() < 1e-3 * weight, "{name}: floor carries {carried} N of {weight} N");
+        }
+    }
+
+    #[test]
+    fn static_compression_decreases_from_lumbar_to_cervical_spine() {
+        let sim = settled("rigid_seat.xml");
+        let axial: Vec<f64> = (0..spinal_levels().count()).map(|i| sim.spinal_load(i)[1]).collect();
+        assert!(axial.iter().all(|f| *f < 0.0), "every level is in compression: {axial:?}");
+        assert!(axial[0] < 2.0 * axial[axial.len() - 1] && axial[2] < axial[10] && axial[10] < axial[18], "{axial:?}");
+    }
+
+    #[test]
+    fn state_round_trips_and_restores_the_motion() {
+        let mut sim = settled("standard_car_seat.xml");
+        let input = FloorInput { acc: Vec2::new(0.0, 2.0), pitch_acc: 0.0 };
+        let h = sim.stable_step();
+        for _ in 0..200 {
+            sim.step(h, input, FloorInput::default()).unwrap();
+        }
+        let mut saved = Vec::new();
+        sim.save_state(&mut saved);
+        let mut copy = sim.clone();
+        for _ in 0..100 {
+            sim.step(h, input, FloorInput::default()).unwrap();
+        }
+        copy.load_state(&saved).unwrap();
+        for _ in 0..100 {
+            copy.step(h, input, FloorInput::default()).unwrap();
+        }
+        assert_eq!(copy.y, sim.y);
+        assert!(copy.load_state(&saved[1..]).is_err());
+    }
+}
