@@ -7,7 +7,7 @@
 //! * [`metrics`]: a_w,rms, VDV, crest factor, running r.m.s. and MTVV, and the
 //!   ratios that call for the additional ISO 2631-1 methods;
 //! * [`class`]: the discomfort classes of thesis Table 6.1;
-//! * [`psd`] and [`seat`]: Welch autospectra and SEAT% (spectral and time-domain);
+//! * [`psd`] and [`seat`]: Welch auto and cross spectra, SEAT% (spectral and time-domain);
 //! * [`spd`]: SPD% of a seat pressure map;
 //! * [`monitor`]: a streaming [`ComfortMonitor`] for live FMU outputs.
 //!
@@ -33,7 +33,7 @@ pub use metrics::{
     weighted_rms, EvaluationRatios, RunningRms, WeightedStatistics,
 };
 pub use monitor::ComfortMonitor;
-pub use psd::{welch_psd, PowerSpectralDensity};
+pub use psd::{welch_cross_psd, welch_psd, CrossSpectralDensity, PowerSpectralDensity};
 pub use seat::{seat_percent_spectral, seat_percent_time_domain, SEAT_WEIGHTING};
 pub use spd::seat_pressure_distribution_percent;
 pub use weighting::{Weighting, WeightingParameters};

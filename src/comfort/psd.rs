@@ -1,5 +1,6 @@
-//! One-sided auto power spectral density by Welch's method: periodic Hann
-//! window, 50 % overlap, averaged periodograms, density scaling (unit²/Hz).
+//! One-sided auto and cross power spectral densities by Welch's method:
+//! periodic Hann window, 50 % overlap, averaged periodograms, density scaling
+//! (unit²/Hz).
 
 use rustfft::num_complex::Complex64;
 use rustfft::FftPlanner;
@@ -21,6 +22,19 @@ impl PowerSpectralDensity {
     }
 }
 
+/// One-sided auto and cross spectra of a pair of records `x`, `y`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CrossSpectralDensity {
+    /// Frequencies k·fs/L in Hz, k = 0 … L/2.
+    pub frequency_hz: Vec<f64>,
+    /// G_xx(f) in (x unit)²/Hz.
+    pub xx: Vec<f64>,
+    /// G_yy(f) in (y unit)²/Hz.
+    pub yy: Vec<f64>,
+    /// G_xy(f) = 2 E[X*(f) Y(f)] / (fs Σw²), in (x unit)(y unit)/Hz.
+    pub xy: Vec<Complex64>,
+}
+
 /// Welch estimate of the autospectrum of `x` sampled at `sample_rate_hz`, with
 /// segments of `segment_length` samples (at least 2, at most the record length).
 pub fn welch_psd(
@@ -28,53 +42,114 @@ pub fn welch_psd(
     sample_rate_hz: f64,
     segment_length: usize,
 ) -> Result<PowerSpectralDensity, String> {
-    if segment_length < 2 || segment_length > x.len() {
-        return Err(format!(
-            "segment length {segment_length} must be in 2..={}",
-            x.len()
-        ));
-    }
-    if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
-        return Err(format!(
-            "sample rate {sample_rate_hz} Hz must be finite and > 0"
-        ));
-    }
-    let window = hann(segment_length);
-    let fft = FftPlanner::new().plan_fft_forward(segment_length);
-    let step = segment_length - segment_length / 2;
-    let bins = segment_length / 2 + 1;
-    let mut density = vec![0.0; bins];
-    let mut segments = 0;
-    for start in (0..=x.len() - segment_length).step_by(step) {
-        let mut buffer: Vec<Complex64> = x[start..start + segment_length]
-            .iter()
-            .zip(&window)
-            .map(|(v, w)| Complex64::new(v * w, 0.0))
-            .collect();
-        fft.process(&mut buffer);
-        density
-            .iter_mut()
-            .zip(&buffer)
-            .for_each(|(d, c)| *d += c.norm_sqr());
-        segments += 1;
-    }
-    let scale =
-        1.0 / (sample_rate_hz * window.iter().map(|w| w * w).sum::<f64>() * segments as f64);
-    for (k, d) in density.iter_mut().enumerate() {
-        let one_sided = if k == 0 || 2 * k == segment_length {
-            1.0
-        } else {
-            2.0
-        };
-        *d *= one_sided * scale;
-    }
-    let frequency_hz = (0..bins)
-        .map(|k| k as f64 * sample_rate_hz / segment_length as f64)
-        .collect();
+    let segments = Segments::new(x.len(), sample_rate_hz, segment_length)?;
+    let spectra = segments.spectra(x);
+    let density = segments.average(|k| spectra.iter().map(|s| s[k].norm_sqr()).sum());
     Ok(PowerSpectralDensity {
-        frequency_hz,
+        frequency_hz: segments.frequencies(),
         density,
     })
+}
+
+/// Welch estimate of the auto spectra of `x` and `y` and of their cross
+/// spectrum, on the same segments as [`welch_psd`]; `x` and `y` are sampled
+/// together and have the same length.
+pub fn welch_cross_psd(
+    x: &[f64],
+    y: &[f64],
+    sample_rate_hz: f64,
+    segment_length: usize,
+) -> Result<CrossSpectralDensity, String> {
+    if x.len() != y.len() {
+        return Err(format!(
+            "records of different lengths: {} and {}",
+            x.len(),
+            y.len()
+        ));
+    }
+    let segments = Segments::new(x.len(), sample_rate_hz, segment_length)?;
+    let (sx, sy) = (segments.spectra(x), segments.spectra(y));
+    let power = |s: &[Vec<Complex64>], k: usize| s.iter().map(|s| s[k].norm_sqr()).sum();
+    let xx = segments.average(|k| power(&sx, k));
+    let yy = segments.average(|k| power(&sy, k));
+    let xy = segments.average(|k| sx.iter().zip(&sy).map(|(a, b)| a[k].conj() * b[k]).sum());
+    Ok(CrossSpectralDensity {
+        frequency_hz: segments.frequencies(),
+        xx,
+        yy,
+        xy,
+    })
+}
+
+/// The Welch segmentation of a record: where segments start, the window and
+/// the density scaling shared by auto and cross spectra.
+struct Segments {
+    sample_rate_hz: f64,
+    length: usize,
+    starts: Vec<usize>,
+    window: Vec<f64>,
+}
+
+impl Segments {
+    fn new(record: usize, sample_rate_hz: f64, length: usize) -> Result<Segments, String> {
+        if length < 2 || length > record {
+            return Err(format!("segment length {length} must be in 2..={record}"));
+        }
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(format!(
+                "sample rate {sample_rate_hz} Hz must be finite and > 0"
+            ));
+        }
+        let step = length - length / 2;
+        Ok(Segments {
+            sample_rate_hz,
+            length,
+            starts: (0..=record - length).step_by(step).collect(),
+            window: hann(length),
+        })
+    }
+
+    /// The windowed FFT of every segment of `x`, bins 0 … L/2.
+    fn spectra(&self, x: &[f64]) -> Vec<Vec<Complex64>> {
+        let fft = FftPlanner::new().plan_fft_forward(self.length);
+        self.starts
+            .iter()
+            .map(|&start| {
+                let mut buffer: Vec<Complex64> = x[start..start + self.length]
+                    .iter()
+                    .zip(&self.window)
+                    .map(|(v, w)| Complex64::new(v * w, 0.0))
+                    .collect();
+                fft.process(&mut buffer);
+                buffer.truncate(self.length / 2 + 1);
+                buffer
+            })
+            .collect()
+    }
+
+    /// One-sided density from `sum(k)`, the sum over segments of a bin's
+    /// periodogram products.
+    fn average<T>(&self, sum: impl Fn(usize) -> T) -> Vec<T>
+    where
+        T: std::ops::Mul<f64, Output = T>,
+    {
+        let scale = 1.0
+            / (self.sample_rate_hz
+                * self.window.iter().map(|w| w * w).sum::<f64>()
+                * self.starts.len() as f64);
+        (0..=self.length / 2)
+            .map(|k| {
+                let one_sided = if k == 0 || 2 * k == self.length { 1.0 } else { 2.0 };
+                sum(k) * (one_sided * scale)
+            })
+            .collect()
+    }
+
+    fn frequencies(&self) -> Vec<f64> {
+        (0..=self.length / 2)
+            .map(|k| k as f64 * self.sample_rate_hz / self.length as f64)
+            .collect()
+    }
 }
 
 /// Periodic Hann window of length `n`.
@@ -107,5 +182,21 @@ mod tests {
             .0;
         assert_eq!(psd.frequency_hz[peak], 10.0);
         assert!(welch_psd(&x, fs, 1).is_err() && welch_psd(&x[..10], fs, 11).is_err());
+    }
+
+    #[test]
+    fn cross_spectrum_of_a_scaled_copy_is_the_scaled_autospectrum() {
+        let fs = 100.0;
+        let x: Vec<f64> = (0..4000).map(|k| (0.37 * k as f64).sin() + (1.1 * k as f64).cos()).collect();
+        let y: Vec<f64> = x.iter().map(|v| -2.0 * v).collect();
+        let auto = welch_psd(&x, fs, 256).unwrap();
+        let cross = welch_cross_psd(&x, &y, fs, 256).unwrap();
+        assert_eq!(cross.frequency_hz, auto.frequency_hz);
+        for k in 0..auto.density.len() {
+            assert!((cross.xx[k] - auto.density[k]).abs() <= 1e-12 * auto.density[k].max(1e-300));
+            assert!((cross.yy[k] - 4.0 * auto.density[k]).abs() <= 1e-12 * cross.yy[k].max(1e-300));
+            assert!((cross.xy[k] + 2.0 * auto.density[k]).norm() <= 1e-12 * cross.yy[k].max(1e-300));
+        }
+        assert!(welch_cross_psd(&x, &y[1..], fs, 256).is_err());
     }
 }
