@@ -1,6 +1,25 @@
-//! Signal analysis for the validation harness: steady-state sine response
-//! through an FMU's C ABI. (FRF estimation by cross-spectra follows with the
-//! multibody occupant.)
+//! The shaker-experiment validation harness of thesis Ch. 3, 4 and §7.3:
+//!
+//! * [`sweep`]: the reference vertical swept sine of §3.2;
+//! * [`shaker`]: an FMU driven through its C ABI with an input signal, outputs
+//!   recorded at the communication points, frequency responses of chosen pairs;
+//! * [`frf`]: H₁ and coherence by Welch cross-spectra;
+//! * [`peaks`]: resonances and anti-resonances of |H|;
+//! * [`scores`]: the objective validation scores of §7.3;
+//! * [`csv`] and [`plot`]: tables and SVG plots of the results;
+//! * here: the steady-state amplitude of a single sine test.
+
+pub mod csv;
+pub mod frf;
+pub mod peaks;
+pub mod plot;
+pub mod scores;
+pub mod shaker;
+pub mod sweep;
+
+pub use frf::{estimate_frf, FrequencyResponse};
+pub use shaker::{ShakerTest, TimeSeries};
+pub use sweep::Sweep;
 
 use crate::importer::Instance;
 
@@ -39,18 +58,12 @@ impl SineTest {
         let n_total = n_settle + (self.measure_periods * period / self.step_s).ceil() as usize;
         let a = |t: f64| self.amplitude * (2.0 * std::f64::consts::PI * self.f_hz * t).sin();
         let (mut times, mut outputs) = (Vec::new(), Vec::new());
-        for k in 0..n_total {
-            let t = k as f64 * self.step_s;
-            let slope = (a(t + self.step_s) - a(t)) / self.step_s;
-            let fail = |s| instance.failure(&format!("step at t = {t}"), s);
-            instance.set_real(&[input_vr], &[a(t)]).map_err(fail)?;
-            instance.set_input_slopes(&[input_vr], &[slope]).map_err(fail)?;
-            instance.do_step(t, self.step_s).map_err(fail)?;
-            if k + 1 >= n_settle {
-                times.push(t + self.step_s);
-                outputs.push(instance.get_real(&[output_vr]).map_err(fail)?[0]);
+        shaker::drive(instance, input_vr, &a, self.step_s, n_total, &[output_vr], &mut |k, y| {
+            if k >= n_settle {
+                times.push(k as f64 * self.step_s);
+                outputs.push(y[0]);
             }
-        }
+        })?;
         Ok(sine_amplitude(&times, &outputs, self.f_hz) / self.amplitude)
     }
 }
