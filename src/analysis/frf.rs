@@ -1,13 +1,19 @@
 //! Frequency response functions by the cross-spectral density method the thesis
 //! uses (§3.2): `H₁(f) = G_io(f) / G_ii(f)` and the coherence
-//! `γ²(f) = |G_io|² / (G_ii G_oo)`, from Welch averages (Hann window, 50 % overlap).
+//! `γ²(f) = |G_io|² / (G_ii G_oo)`, from Welch averages (Hann window, 50 %
+//! overlap for stationary records, 75 % for a single sweep: see [`Overlap`]).
 //!
 //! H₁ is unbiased by noise on the output; the coherence tells where the output
 //! is linearly explained by the input (1) and where noise, non-linearity or a
 //! lack of input energy spoil the estimate (towards 0).
 
+pub use crate::comfort::psd::Overlap;
 use crate::comfort::psd::welch_cross_psd;
 use rustfft::num_complex::Complex64;
+
+/// Thesis §3.2: the coherence above which the human–seat system was taken to
+/// behave linearly (no value in the literature; the thesis chose 0.90).
+pub const THESIS_COHERENCE_THRESHOLD: f64 = 0.90;
 
 /// An estimated frequency response on the Welch frequencies.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,8 +39,8 @@ impl FrequencyResponse {
 /// H₁ and γ² of `output` over `input`, both sampled together at `sample_rate_hz`,
 /// with Welch segments of `segment_length` samples. Bins without input power
 /// get `H = 0` and `γ² = 0`.
-pub fn estimate_frf(input: &[f64], output: &[f64], sample_rate_hz: f64, segment_length: usize) -> Result<FrequencyResponse, String> {
-    let g = welch_cross_psd(input, output, sample_rate_hz, segment_length)?;
+pub fn estimate_frf(input: &[f64], output: &[f64], sample_rate_hz: f64, segment_length: usize, overlap: Overlap) -> Result<FrequencyResponse, String> {
+    let g = welch_cross_psd(input, output, sample_rate_hz, segment_length, overlap)?;
     let h = g.xx.iter().zip(&g.xy).map(|(ii, io)| if *ii > 0.0 { io / ii } else { Complex64::new(0.0, 0.0) }).collect();
     let coherence = (0..g.xy.len())
         .map(|k| {
@@ -107,7 +113,7 @@ mod tests {
         // Segments far longer than the 0.08 s decay keep the part of each
         // segment's output due to earlier input (which lowers γ²) small.
         let input = noise(7, 200_000);
-        let frf = estimate_frf(&input, &system.filter(&input), fs, 2048).unwrap();
+        let frf = estimate_frf(&input, &system.filter(&input), fs, 2048, Overlap::Half).unwrap();
         let mut checked = 0;
         for (k, f) in frf.frequency_hz.iter().enumerate().filter(|(_, f)| (0.5..=90.0).contains(*f)) {
             assert!(frf.coherence[k] > 0.99, "coherence {} at {f} Hz", frf.coherence[k]);
@@ -127,7 +133,7 @@ mod tests {
         let input = noise(11, 60_000);
         let clean = system.filter(&input);
         let noisy: Vec<f64> = clean.iter().zip(noise(12, clean.len())).map(|(y, e)| y + e).collect();
-        let frf = estimate_frf(&input, &noisy, fs, 1024).unwrap();
+        let frf = estimate_frf(&input, &noisy, fs, 1024, Overlap::Half).unwrap();
         let band: Vec<usize> = (0..frf.frequency_hz.len()).filter(|k| (1.0..=40.0).contains(&frf.frequency_hz[*k])).collect();
         let mean = band.iter().map(|k| frf.coherence[*k]).sum::<f64>() / band.len() as f64;
         assert!(mean < 0.9 && mean > 0.1, "mean coherence {mean}");

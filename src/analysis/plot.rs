@@ -63,11 +63,11 @@ fn ticks(lo: f64, hi: f64) -> Vec<f64> {
 /// The finite extent of `values`, widened when empty or flat.
 fn extent<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
     let (lo, hi) = values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(*v), hi.max(*v)));
-    if !(lo < hi) {
+    if lo < hi {
+        (lo, hi)
+    } else {
         let centre = if lo.is_finite() { lo } else { 0.0 };
         (centre - 1.0, centre + 1.0)
-    } else {
-        (lo, hi)
     }
 }
 

@@ -4,7 +4,7 @@
 //! rate, by default; the FMU picks its own internal steps), and frequency
 //! responses are estimated for chosen (input, output) pairs.
 
-use super::frf::{estimate_frf, FrequencyResponse};
+use super::frf::{estimate_frf, FrequencyResponse, Overlap};
 use crate::importer::{Fmu, Instance};
 
 /// The floor (shaker platform) acceleration input of the vibration FMUs.
@@ -116,10 +116,11 @@ pub fn seat_input(fmu: &Fmu) -> &'static str {
     }
 }
 
-/// H₁ and coherence of each `(input, output)` pair of recorded signals.
-pub fn frequency_responses(series: &TimeSeries, pairs: &[(&str, &str)], segment_length: usize) -> Result<Vec<FrequencyResponse>, String> {
+/// H₁ and coherence of each `(input, output)` pair of recorded signals, on
+/// Welch segments of `segment_length` samples.
+pub fn frequency_responses(series: &TimeSeries, pairs: &[(&str, &str)], segment_length: usize, overlap: Overlap) -> Result<Vec<FrequencyResponse>, String> {
     pairs
         .iter()
-        .map(|(input, output)| estimate_frf(series.column(input)?, series.column(output)?, series.sample_rate_hz(), segment_length))
+        .map(|(input, output)| estimate_frf(series.column(input)?, series.column(output)?, series.sample_rate_hz(), segment_length, overlap))
         .collect()
 }

@@ -33,7 +33,7 @@ pub use metrics::{
     weighted_rms, EvaluationRatios, RunningRms, WeightedStatistics,
 };
 pub use monitor::ComfortMonitor;
-pub use psd::{welch_cross_psd, welch_psd, CrossSpectralDensity, PowerSpectralDensity};
+pub use psd::{welch_cross_psd, welch_psd, CrossSpectralDensity, Overlap, PowerSpectralDensity};
 pub use seat::{seat_percent_spectral, seat_percent_time_domain, SEAT_WEIGHTING};
 pub use spd::seat_pressure_distribution_percent;
 pub use weighting::{Weighting, WeightingParameters};

@@ -1,6 +1,6 @@
 //! One-sided auto and cross power spectral densities by Welch's method:
-//! periodic Hann window, 50 % overlap, averaged periodograms, density scaling
-//! (unit²/Hz).
+//! periodic Hann window, 50 % (or 75 %) overlap, averaged periodograms,
+//! density scaling (unit²/Hz).
 
 use rustfft::num_complex::Complex64;
 use rustfft::FftPlanner;
@@ -22,6 +22,28 @@ impl PowerSpectralDensity {
     }
 }
 
+/// How much consecutive Welch segments overlap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Overlap {
+    /// 50 %: the usual choice for stationary records.
+    Half,
+    /// 75 %: the squared Hann windows then sum to a constant, which cancels
+    /// the first-order error the window slopes cause on non-stationary records
+    /// such as a single swept sine (a response lagging the input by τ is
+    /// weighted by a window shifted by τ).
+    ThreeQuarters,
+}
+
+impl Overlap {
+    /// Samples between the starts of consecutive segments of `length`.
+    fn step(self, length: usize) -> usize {
+        match self {
+            Overlap::Half => length - length / 2,
+            Overlap::ThreeQuarters => (length / 4).max(1),
+        }
+    }
+}
+
 /// One-sided auto and cross spectra of a pair of records `x`, `y`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CrossSpectralDensity {
@@ -36,13 +58,14 @@ pub struct CrossSpectralDensity {
 }
 
 /// Welch estimate of the autospectrum of `x` sampled at `sample_rate_hz`, with
-/// segments of `segment_length` samples (at least 2, at most the record length).
+/// segments of `segment_length` samples (at least 2, at most the record
+/// length) overlapping by half.
 pub fn welch_psd(
     x: &[f64],
     sample_rate_hz: f64,
     segment_length: usize,
 ) -> Result<PowerSpectralDensity, String> {
-    let segments = Segments::new(x.len(), sample_rate_hz, segment_length)?;
+    let segments = Segments::new(x.len(), sample_rate_hz, segment_length, Overlap::Half)?;
     let spectra = segments.spectra(x);
     let density = segments.average(|k| spectra.iter().map(|s| s[k].norm_sqr()).sum());
     Ok(PowerSpectralDensity {
@@ -52,13 +75,14 @@ pub fn welch_psd(
 }
 
 /// Welch estimate of the auto spectra of `x` and `y` and of their cross
-/// spectrum, on the same segments as [`welch_psd`]; `x` and `y` are sampled
+/// spectrum, windowed and scaled as [`welch_psd`]; `x` and `y` are sampled
 /// together and have the same length.
 pub fn welch_cross_psd(
     x: &[f64],
     y: &[f64],
     sample_rate_hz: f64,
     segment_length: usize,
+    overlap: Overlap,
 ) -> Result<CrossSpectralDensity, String> {
     if x.len() != y.len() {
         return Err(format!(
@@ -67,7 +91,7 @@ pub fn welch_cross_psd(
             y.len()
         ));
     }
-    let segments = Segments::new(x.len(), sample_rate_hz, segment_length)?;
+    let segments = Segments::new(x.len(), sample_rate_hz, segment_length, overlap)?;
     let (sx, sy) = (segments.spectra(x), segments.spectra(y));
     let power = |s: &[Vec<Complex64>], k: usize| s.iter().map(|s| s[k].norm_sqr()).sum();
     let xx = segments.average(|k| power(&sx, k));
@@ -91,7 +115,7 @@ struct Segments {
 }
 
 impl Segments {
-    fn new(record: usize, sample_rate_hz: f64, length: usize) -> Result<Segments, String> {
+    fn new(record: usize, sample_rate_hz: f64, length: usize, overlap: Overlap) -> Result<Segments, String> {
         if length < 2 || length > record {
             return Err(format!("segment length {length} must be in 2..={record}"));
         }
@@ -100,11 +124,10 @@ impl Segments {
                 "sample rate {sample_rate_hz} Hz must be finite and > 0"
             ));
         }
-        let step = length - length / 2;
         Ok(Segments {
             sample_rate_hz,
             length,
-            starts: (0..=record - length).step_by(step).collect(),
+            starts: (0..=record - length).step_by(overlap.step(length)).collect(),
             window: hann(length),
         })
     }
@@ -190,13 +213,17 @@ mod tests {
         let x: Vec<f64> = (0..4000).map(|k| (0.37 * k as f64).sin() + (1.1 * k as f64).cos()).collect();
         let y: Vec<f64> = x.iter().map(|v| -2.0 * v).collect();
         let auto = welch_psd(&x, fs, 256).unwrap();
-        let cross = welch_cross_psd(&x, &y, fs, 256).unwrap();
+        let cross = welch_cross_psd(&x, &y, fs, 256, Overlap::Half).unwrap();
         assert_eq!(cross.frequency_hz, auto.frequency_hz);
         for k in 0..auto.density.len() {
             assert!((cross.xx[k] - auto.density[k]).abs() <= 1e-12 * auto.density[k].max(1e-300));
             assert!((cross.yy[k] - 4.0 * auto.density[k]).abs() <= 1e-12 * cross.yy[k].max(1e-300));
             assert!((cross.xy[k] + 2.0 * auto.density[k]).norm() <= 1e-12 * cross.yy[k].max(1e-300));
         }
-        assert!(welch_cross_psd(&x, &y[1..], fs, 256).is_err());
+        assert!(welch_cross_psd(&x, &y[1..], fs, 256, Overlap::Half).is_err());
+        // 75 % overlap: more segments, the same density for a stationary signal.
+        let dense = welch_cross_psd(&x, &x, fs, 256, Overlap::ThreeQuarters).unwrap();
+        let total = |g: &[f64]| g.iter().sum::<f64>();
+        assert!((total(&dense.xx) / total(&auto.density) - 1.0).abs() < 0.01);
     }
 }
