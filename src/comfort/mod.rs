@@ -24,6 +24,8 @@ pub mod psd;
 pub mod seat;
 pub mod spd;
 mod state;
+#[cfg(test)]
+pub(crate) mod test_signals;
 pub mod weighting;
 
 pub use class::{ComfortClass, ComfortClasses};
