@@ -39,8 +39,10 @@ impl TimeSeries {
 /// Run `steps` communication steps of `step_s` from t = 0 with the input
 /// `input_vr` following `signal`: at each point its value and the chord slope
 /// to the next point, so the FMU sees the piecewise-linear interpolation of
-/// the samples. `record(k, outputs)` gets the outputs at every point
-/// `t_k = k · step_s`, k = 0 … steps, read after the input is set.
+/// the samples. That hold scales the input spectrum by sinc²(f·step): a
+/// response estimated from the samples reads 1 % low at 11 Hz with 5 ms
+/// steps (0.04 % with 1 ms). `record(k, outputs)` gets the outputs at every
+/// point `t_k = k · step_s`, k = 0 … steps, read after the input is set.
 pub fn drive(
     instance: &Instance,
     input_vr: u32,
