@@ -110,7 +110,7 @@ fn harness_writes_csv_tables_and_an_svg_plot() {
     assert_eq!(String::from_utf8(frf_table).unwrap().lines().count(), 1 + SEGMENT / 2 + 1);
     let mut figure = plot::Plot::new("Seat-to-pelvis, rigid seat", "frequency [Hz]", "|H| [-]");
     let keep: Vec<usize> = (0..frf.frequency_hz.len()).filter(|k| frf.frequency_hz[*k] <= 15.0).collect();
-    figure.curves.push(plot::Curve { label: "FMU, H1".into(), x: keep.iter().map(|k| frf.frequency_hz[*k]).collect(), y: keep.iter().map(|k| frf.h[*k].norm()).collect() });
+    figure.curves.push(plot::Curve { label: "FMU, H1".into(), x: keep.iter().map(|k| frf.frequency_hz[*k]).collect(), y: keep.iter().map(|k| frf.h[*k].norm()).collect(), dashed: false });
     figure.bands.push(plot::Band { label: "volunteers 4.5-9 Hz".into(), from: 4.5, to: 9.0 });
     figure.markers.push(plot::Marker { label: "MADYMO 8 Hz".into(), x: 8.0 });
     let svg = figure.to_svg();

@@ -9,9 +9,12 @@ pub struct Curve {
     pub label: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    /// Dashed, e.g. for a reference next to a measured curve.
+    pub dashed: bool,
 }
 
-/// A shaded range of x, labelled at its top.
+/// A shaded range of x, labelled near the top (labels stacked, so that
+/// overlapping bands stay readable).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Band {
     pub label: String,
@@ -88,17 +91,19 @@ impl Plot {
         let mut svg = String::new();
         let _ = write!(svg, r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="sans-serif" font-size="12">"#);
         let _ = write!(svg, r#"<rect width="{WIDTH}" height="{HEIGHT}" fill="white"/><clipPath id="area"><rect x="{left}" y="{top}" width="{}" height="{}"/></clipPath>"#, right - left, bottom - top);
-        for band in &self.bands {
+        let label_y = |i: usize| top + 12.0 * (i + 1) as f64;
+        for (i, band) in self.bands.iter().enumerate() {
             let (a, b) = (px(band.from.max(x0)), px(band.to.min(x1)));
-            let _ = write!(svg, r##"<rect x="{a:.1}" y="{top}" width="{:.1}" height="{}" fill="#999" fill-opacity="0.2"/><text x="{:.1}" y="{}" text-anchor="middle" font-size="10">{}</text>"##, (b - a).max(0.0), bottom - top, 0.5 * (a + b), top + 12.0, escape(&band.label));
+            let _ = write!(svg, r##"<rect x="{a:.1}" y="{top}" width="{:.1}" height="{}" fill="#999" fill-opacity="0.2"/><text x="{:.1}" y="{}" text-anchor="middle" font-size="10">{}</text>"##, (b - a).max(0.0), bottom - top, 0.5 * (a + b), label_y(i), escape(&band.label));
         }
         self.axes(&mut svg, (x0, x1), (y0, y1), &px, &py);
-        for marker in &self.markers {
+        for (i, marker) in self.markers.iter().enumerate() {
             let x = px(marker.x);
-            let _ = write!(svg, r##"<line x1="{x:.1}" y1="{top}" x2="{x:.1}" y2="{bottom}" stroke="#555" stroke-dasharray="4 3"/><text x="{:.1}" y="{}" font-size="10">{}</text>"##, x + 3.0, top + 24.0, escape(&marker.label));
+            let _ = write!(svg, r##"<line x1="{x:.1}" y1="{top}" x2="{x:.1}" y2="{bottom}" stroke="#555" stroke-dasharray="4 3"/><text x="{:.1}" y="{}" font-size="10">{}</text>"##, x + 3.0, label_y(self.bands.len() + i), escape(&marker.label));
         }
         for (i, curve) in self.curves.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
+            let dash = if curve.dashed { r#" stroke-dasharray="6 4""# } else { "" };
             // Non-finite samples break the line.
             let mut runs = vec![String::new()];
             for (x, y) in curve.x.iter().zip(&curve.y) {
@@ -109,10 +114,10 @@ impl Plot {
                 }
             }
             for points in runs.iter().filter(|r| !r.is_empty()) {
-                let _ = write!(svg, r#"<polyline clip-path="url(#area)" fill="none" stroke="{colour}" stroke-width="1.5" points="{}"/>"#, points.trim_end());
+                let _ = write!(svg, r#"<polyline clip-path="url(#area)" fill="none" stroke="{colour}" stroke-width="1.5"{dash} points="{}"/>"#, points.trim_end());
             }
             let y = top + 10.0 + 18.0 * i as f64;
-            let _ = write!(svg, r#"<line x1="{}" y1="{y}" x2="{}" y2="{y}" stroke="{colour}" stroke-width="2"/><text x="{}" y="{}">{}</text>"#, right + 15.0, right + 40.0, right + 45.0, y + 4.0, escape(&curve.label));
+            let _ = write!(svg, r#"<line x1="{}" y1="{y}" x2="{}" y2="{y}" stroke="{colour}" stroke-width="2"{dash}/><text x="{}" y="{}">{}</text>"#, right + 15.0, right + 40.0, right + 45.0, y + 4.0, escape(&curve.label));
         }
         svg.push_str("</svg>\n");
         svg
@@ -148,8 +153,8 @@ mod tests {
     fn svg_is_well_formed_with_curves_bands_markers_and_labels() {
         let x: Vec<f64> = (0..=150).map(|k| k as f64 * 0.1).collect();
         let mut plot = Plot::new("Seat-to-pelvis <rigid>", "frequency [Hz]", "|H| [-]");
-        plot.curves.push(Curve { label: "FMU".into(), x: x.clone(), y: x.iter().map(|f| 1.0 / (1.0 + f)).collect() });
-        plot.curves.push(Curve { label: "thesis & model".into(), x: x.clone(), y: x.iter().map(|f| if *f == 5.0 { f64::NAN } else { 0.5 }).collect() });
+        plot.curves.push(Curve { label: "FMU".into(), x: x.clone(), y: x.iter().map(|f| 1.0 / (1.0 + f)).collect(), dashed: false });
+        plot.curves.push(Curve { label: "thesis & model".into(), x: x.clone(), y: x.iter().map(|f| if *f == 5.0 { f64::NAN } else { 0.5 }).collect(), dashed: true });
         plot.bands.push(Band { label: "volunteers".into(), from: 4.5, to: 9.0 });
         plot.markers.push(Marker { label: "MADYMO 8 Hz".into(), x: 8.0 });
         let svg = plot.to_svg();
@@ -163,7 +168,7 @@ mod tests {
             }
         }
         assert_eq!(elements.iter().filter(|e| *e == "polyline").count(), 3, "the NaN splits the second curve");
-        for text in ["Seat-to-pelvis &lt;rigid&gt;", "frequency [Hz]", "thesis &amp; model", "volunteers", "MADYMO 8 Hz", ">14<"] {
+        for text in ["Seat-to-pelvis &lt;rigid&gt;", "frequency [Hz]", "thesis &amp; model", "volunteers", "MADYMO 8 Hz", ">14<", "stroke-dasharray=\"6 4\""] {
             assert!(svg.contains(text), "{text}");
         }
     }
