@@ -82,20 +82,16 @@ pub struct Sweep {
 
 impl Sweep {
     /// The thesis's input: 0.5–15 Hz in 60 s, 0.4 g peak, the stroke solved
-    /// for an r.m.s. of 2.35 m/s².
+    /// for an r.m.s. of 2.35 m/s². (For another duration or fade, change the
+    /// field and solve the stroke again with [`Sweep::with_rms`].)
     pub fn thesis() -> Sweep {
-        Sweep::thesis_with_duration(60.0)
-    }
-
-    /// The thesis's input over another duration (the stroke solved again).
-    pub fn thesis_with_duration(duration_s: f64) -> Sweep {
         let sweep = Sweep {
             f_start_hz: 0.5,
             f_end_hz: 15.0,
-            duration_s,
+            duration_s: 60.0,
             fade_s: 2.0,
             peak_acceleration_m_per_s2: THESIS_PEAK_M_PER_S2,
-            stroke_m: 0.05,
+            stroke_m: 0.05, // a first guess, solved by with_rms
             knee_order: 4.0,
         };
         sweep.with_rms(THESIS_RMS_M_PER_S2).expect("2.35 m/s² lies between no stroke and an unlimited one")
