@@ -96,4 +96,22 @@ mod tests {
         let exact = system.response(frf.frequency_hz[k4], fs);
         assert!((frf.h[k4] - exact).norm() < 0.1 * exact.norm(), "{} vs {exact}", frf.h[k4]);
     }
+
+    /// Worst relative |H| error over 2–11 Hz of the resonator driven by the
+    /// reference sweep, on 20 s segments.
+    fn sweep_error(overlap: Overlap) -> f64 {
+        let (fs, system) = (200.0, Transmission::seat_resonance(200.0));
+        let sweep = crate::analysis::Sweep::thesis();
+        let input: Vec<f64> = (0..=12_000).map(|k| sweep.acceleration(k as f64 / fs)).collect();
+        let frf = estimate_frf(&input, &system.apply(&input), fs, 4000, overlap).unwrap();
+        let band = (0..frf.h.len()).filter(|k| (2.0..=11.0).contains(&frf.frequency_hz[*k]));
+        band.map(|k| (frf.h[k].norm() / system.response(frf.frequency_hz[k], fs).norm() - 1.0).abs()).fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn three_quarter_overlap_cancels_the_window_slope_error_on_a_sweep() {
+        let (half, three_quarters) = (sweep_error(Overlap::Half), sweep_error(Overlap::ThreeQuarters));
+        // Measured: 2.0 % and 0.13 %.
+        assert!(three_quarters < 0.002 && half > 5.0 * three_quarters, "50 %: {half}, 75 %: {three_quarters}");
+    }
 }
