@@ -2,9 +2,10 @@
 //! descriptions, run the default simulation and the benchmarks.
 
 use seatcomfort::analysis::frf::Overlap;
-use seatcomfort::analysis::peaks::largest_peak;
+use seatcomfort::analysis::peaks::{extrema, largest_peak, Kind};
+use seatcomfort::analysis::scores::{frequency_score, LINEAR_DOMAIN_HZ};
 use seatcomfort::analysis::plot::{Band, Curve, Plot};
-use seatcomfort::analysis::shaker::{frequency_responses, seat_input};
+use seatcomfort::analysis::shaker::{frequency_responses, FLOOR_ACCELERATION};
 use seatcomfort::analysis::{csv, FrequencyResponse, ShakerTest, SineTest, Sweep};
 use seatcomfort::importer::Fmu;
 use seatcomfort::models;
@@ -17,7 +18,7 @@ const USAGE: &str = "usage: seatcomfort <command>
   export [--out DIR]          build every FMU as DIR/<modelIdentifier>.fmu (default: fmu/)
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
-  shaker [--out DIR]          export, then the thesis 3.2 sweep on both seats: CSV tables and an SVG of |H| in DIR (default: shaker/)
+  shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU";
 
 fn repository() -> PathBuf {
@@ -82,42 +83,82 @@ fn demo() -> Result<(), String> {
 
 /// Export, then drive the vibration FMU with the reference sweep on both seats;
 /// write the records, the seat-to-pelvis FRFs and a plot into `out`.
+/// Thesis targets the shaker command compares with (thesis-targets.json
+/// `vibration_experiment_ch3.resonances_hz`, `spinal_loads_ch4`), checked
+/// against the file by `tests/harness.rs`.
+pub struct SeatTargets {
+    pub name: &'static str,
+    pub seat_type: f64,
+    /// (transmissibility, volunteer peak frequency used for the §7.3 score, MADYMO score)
+    pub peaks: [(&'static str, f64, f64); 3],
+    pub l3l4_compression_n: f64,
+    pub l3l4_shear_n: f64,
+}
+
+const SEATS: [SeatTargets; 2] = [
+    SeatTargets { name: "rigid", seat_type: 1.0, peaks: [("pelvis", 7.5, 98.0), ("T1", 7.0, 94.0), ("head", 5.0, 13.0)], l3l4_compression_n: 581.0, l3l4_shear_n: 95.0 },
+    SeatTargets { name: "standard", seat_type: 2.0, peaks: [("pelvis", 3.5, 99.0), ("T1", 3.25, 95.0), ("head", 3.5, 99.0)], l3l4_compression_n: 852.0, l3l4_shear_n: 147.0 },
+];
+
+/// The thesis's shaker experiment (§3.2, Ch. 4) on the multibody occupant
+/// through the packaged FMU: transmissibilities, their peaks and §7.3
+/// frequency scores, and the L3-L4 loads, next to the thesis's numbers.
 fn shaker(out: &Path) -> Result<(), String> {
     export(&repository().join("fmu"))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
     let sweep = Sweep::thesis();
     let signal = |t| sweep.acceleration(t);
-    println!("sweep {:.1}-{:.0} Hz in {} s, stroke ±{:.1} mm (corner {:.2} Hz)", sweep.f_start_hz, sweep.f_end_hz, sweep.duration_s, 1e3 * sweep.stroke_m, sweep.corner_frequency_hz());
-    let mut plot = Plot::new("Seat-to-pelvis transmissibility, reference sweep", "frequency [Hz]", "|H| [-]");
+    println!("sweep {:.1}-{:.0} Hz in {} s, rms 2.35 m/s2, peak 0.4 g, stroke ±{:.1} mm (corner {:.2} Hz)", sweep.f_start_hz, sweep.f_end_hz, sweep.duration_s, 1e3 * sweep.stroke_m, sweep.corner_frequency_hz());
+    let outputs = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "spine.L3L4.force_z", "spine.L3L4.force_x"];
+    let pairs = [(FLOOR_ACCELERATION, "pelvis.acc_z"), (FLOOR_ACCELERATION, "T1.acc_z"), (FLOOR_ACCELERATION, "head.acc_z"), ("pelvis.acc_z", "T1.acc_z"), ("pelvis.acc_z", "head.acc_z")];
+    let labels = ["seat_to_pelvis", "seat_to_T1", "seat_to_head", "pelvis_to_T1", "pelvis_to_head"];
+    let mut plot = Plot::new("Multibody occupant: seat-to-human transmissibility, reference sweep", "frequency [Hz]", "|H| [-]");
     plot.x_range = Some((0.0, 15.0));
-    // Volunteer resonance ranges of thesis §3.4 (targets JSON resonances_hz).
-    plot.bands.push(Band { label: "rigid: volunteers".into(), from: 4.5, to: 9.0 });
-    plot.bands.push(Band { label: "car seat: volunteers".into(), from: 3.5, to: 8.0 });
-    let mut responses: Vec<FrequencyResponse> = Vec::new();
-    for (seat_type, seat, name) in [(1.0, Seat::Rigid, "rigid"), (2.0, Seat::StandardCarSeat, "standard")] {
+    plot.bands.push(Band { label: "linear domain".into(), from: LINEAR_DOMAIN_HZ.0, to: LINEAR_DOMAIN_HZ.1 });
+    for seat in &SEATS {
         let instance = fmu.instantiate("shaker")?;
-        instance.initialize(0.0, &[("seat.type", seat_type)])?;
-        let series = ShakerTest::new(&signal, sweep.duration_s, &["pelvis.acc_z"]).run(&instance)?;
-        write(&out.join(format!("record_{name}.csv")), &|w| csv::write_time_series(w, &series))?;
-        // 20 s segments at 75 % overlap tile the 60 s record (see analysis::frf).
-        let frf = frequency_responses(&series, &[(seat_input(&fmu), "pelvis.acc_z")], 4000, Overlap::ThreeQuarters)?.remove(0);
-        let band: Vec<usize> = (0..frf.frequency_hz.len()).filter(|k| frf.frequency_hz[*k] <= 15.0).collect();
-        let f: Vec<f64> = band.iter().map(|k| frf.frequency_hz[*k]).collect();
-        let exact: Vec<f64> = f.iter().map(|f| Parameters::default().transmissibility(seat, *f).norm()).collect();
-        let magnitude: Vec<f64> = band.iter().map(|k| frf.h[*k].norm()).collect();
-        if let (Some(p), Some(e)) = (largest_peak(&f, &magnitude, (0.5, 15.0)), largest_peak(&f, &exact, (0.5, 15.0))) {
-            println!("{name:>8}: FMU peak {:.3} Hz |H| {:.3}; thesis 3.5 formula {:.3} Hz |H| {:.3}", p.frequency_hz, p.value, e.frequency_hz, e.value);
+        instance.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", seat.seat_type)])?;
+        let started = Instant::now();
+        let series = ShakerTest::new(&signal, sweep.duration_s, &outputs).run(&instance)?;
+        let elapsed = started.elapsed().as_secs_f64();
+        write(&out.join(format!("record_multibody_{}.csv", seat.name)), &|w| csv::write_time_series(w, &series))?;
+        let responses = frequency_responses(&series, &pairs, 4000, Overlap::ThreeQuarters)?;
+        write(&out.join(format!("frf_multibody_{}.csv", seat.name)), &|w| csv::write_frequency_responses(w, &labels, &responses))?;
+        println!("\n{} seat ({:.2} s for the {} s sweep, {:.0}x real time)", seat.name, elapsed, sweep.duration_s, sweep.duration_s / elapsed);
+        println!("{:>16} {:>10} {:>8} {:>11} {:>11} {:>9}", "FRF", "peak [Hz]", "|H|", "volunteers", "score [%]", "MADYMO");
+        for (k, (label, frf)) in labels.iter().zip(&responses).enumerate() {
+            let (f, magnitude) = linear_domain(frf);
+            let Some(peak) = largest_peak(&f, &magnitude, LINEAR_DOMAIN_HZ) else { continue };
+            let minima: Vec<String> = extrema(&f, &magnitude, LINEAR_DOMAIN_HZ, 0.1 * peak.value).iter().filter(|e| e.kind == Kind::Minimum).map(|e| format!("{:.2}", e.frequency_hz)).collect();
+            let target = seat.peaks.get(k).filter(|_| k < 3);
+            let (volunteers, score, madymo) = match target {
+                Some((_, f_test, madymo)) => (format!("{f_test:.2}"), format!("{:.0}", frequency_score(*f_test, peak.frequency_hz, LINEAR_DOMAIN_HZ.1 - LINEAR_DOMAIN_HZ.0)), format!("{madymo:.0}")),
+                None => ("-".into(), "-".into(), "-".into()),
+            };
+            println!("{label:>16} {:>10.2} {:>8.3} {volunteers:>11} {score:>11} {madymo:>9}   minima {}", peak.frequency_hz, peak.value, minima.join(", "));
+            if k < 3 {
+                plot.curves.push(Curve { label: format!("{} {label}", seat.name), x: f, y: magnitude, dashed: seat.seat_type == 2.0 });
+            }
         }
-        plot.curves.push(Curve { label: format!("{name}: FMU H1"), x: f.clone(), y: magnitude, dashed: false });
-        plot.curves.push(Curve { label: format!("{name}: thesis 3.5"), x: f, y: exact, dashed: true });
-        responses.push(frf);
+        let compression = -series.column("spine.L3L4.force_z")?.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+        let shear = series.column("spine.L3L4.force_x")?;
+        let (anterior, posterior) = (shear.iter().fold(0.0f64, |m, v| m.max(*v)), -shear.iter().fold(0.0f64, |m, v| m.min(*v)));
+        println!("L3-L4 peak compression {compression:.0} N (thesis {:.0} N, {:+.0} %); peak shear anterior {anterior:.0} N, posterior {posterior:.0} N (thesis {:.0} N)",
+            seat.l3l4_compression_n, 100.0 * (compression / seat.l3l4_compression_n - 1.0), seat.l3l4_shear_n);
     }
-    write(&out.join("frf_seat_to_pelvis.csv"), &|w| csv::write_frequency_responses(w, &["rigid", "standard"], &responses))?;
-    let svg = out.join("seat_to_pelvis.svg");
+    let svg = out.join("transmissibility_multibody.svg");
     std::fs::write(&svg, plot.to_svg()).map_err(|e| format!("{}: {e}", svg.display()))?;
-    println!("wrote {}", out.display());
+    println!("\nwrote {}", out.display());
     Ok(())
+}
+
+/// Frequencies and |H| of `frf` inside the thesis's linear domain.
+fn linear_domain(frf: &FrequencyResponse) -> (Vec<f64>, Vec<f64>) {
+    (0..frf.frequency_hz.len())
+        .filter(|k| frf.frequency_hz[*k] >= LINEAR_DOMAIN_HZ.0 - 0.5 && frf.frequency_hz[*k] <= LINEAR_DOMAIN_HZ.1 + 0.5)
+        .map(|k| (frf.frequency_hz[k], frf.h[k].norm()))
+        .unzip()
 }
 
 /// Create `path` and fill it with `content`.

@@ -9,7 +9,7 @@ mod common;
 use seatcomfort::analysis::frf::{Overlap, THESIS_COHERENCE_THRESHOLD};
 use seatcomfort::analysis::peaks::largest_peak;
 use seatcomfort::analysis::scores::{score_transmissibility, Corridor, LINEAR_DOMAIN_HZ};
-use seatcomfort::analysis::shaker::{frequency_responses, seat_input, FLOOR_ACCELERATION};
+use seatcomfort::analysis::shaker::{frequency_responses, FLOOR_ACCELERATION};
 use seatcomfort::analysis::{csv, plot, FrequencyResponse, ShakerTest, Sweep, TimeSeries};
 use seatcomfort::vibration::analytical::{Parameters, Seat};
 
@@ -26,8 +26,7 @@ fn shake(seat_type: f64) -> (TimeSeries, FrequencyResponse) {
     let sweep = Sweep::thesis();
     let signal = |t| sweep.acceleration(t);
     let series = ShakerTest::new(&signal, sweep.duration_s, &[PELVIS]).run(&instance).expect("run");
-    assert_eq!(seat_input(&fmu), FLOOR_ACCELERATION, "this FMU has no seat-surface output");
-    let frf = frequency_responses(&series, &[(seat_input(&fmu), PELVIS)], SEGMENT, Overlap::ThreeQuarters).expect("FRF").remove(0);
+    let frf = frequency_responses(&series, &[(FLOOR_ACCELERATION, PELVIS)], SEGMENT, Overlap::ThreeQuarters).expect("FRF").remove(0);
     (series, frf)
 }
 

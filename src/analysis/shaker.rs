@@ -5,13 +5,12 @@
 //! responses are estimated for chosen (input, output) pairs.
 
 use super::frf::{estimate_frf, FrequencyResponse, Overlap};
-use crate::importer::{Fmu, Instance};
+use crate::importer::Instance;
 
 /// The floor (shaker platform) acceleration input of the vibration FMUs.
 pub const FLOOR_ACCELERATION: &str = "floor.acc_z";
 /// The acceleration between seat cushion and buttocks (the thesis's sitbar),
 /// output by FMUs that model the seat.
-pub const SEAT_SURFACE_ACCELERATION: &str = "seat.surface.acc_z";
 /// Thesis §3.2: the accelerations were sampled at 200 Hz.
 pub const THESIS_SAMPLE_RATE_HZ: f64 = 200.0;
 
@@ -105,16 +104,6 @@ impl<'s> ShakerTest<'s> {
         })?;
         let names = std::iter::once(self.input.clone()).chain(self.outputs.iter().cloned()).collect();
         Ok(TimeSeries { time_s, names, columns })
-    }
-}
-
-/// The input of seat-to-occupant transmissibilities: the seat-surface
-/// acceleration when the FMU has one, else the floor (equal on a rigid seat).
-pub fn seat_input(fmu: &Fmu) -> &'static str {
-    if fmu.variables.contains_key(SEAT_SURFACE_ACCELERATION) {
-        SEAT_SURFACE_ACCELERATION
-    } else {
-        FLOOR_ACCELERATION
     }
 }
 

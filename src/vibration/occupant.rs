@@ -185,8 +185,8 @@ fn tissues() -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 400.0, 0.006, 6000.0),
-        tissue("thigh", 400.0, 0.008, 6000.0),
+        tissue("buttocks", 400.0, 0.004, 6000.0),
+        tissue("thigh", 400.0, 0.006, 6000.0),
         tissue("back", 300.0, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
