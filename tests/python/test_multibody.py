@@ -1,0 +1,36 @@
+"""The multibody occupant (occupant.model = multibody) driven by FMPy."""
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+SEATS = {"rigid": 1, "standard": 2}
+MULTIBODY = 2
+G = 9.81
+
+
+@pytest.mark.parametrize("seat", SEATS)
+def test_settled_occupant_rests_and_the_floor_carries_occupant_and_seat(vibration_fmu, seat):
+    result = simulate_fmu(vibration_fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS[seat]},
+                          output=["pelvis.rel_disp_z", "seat.mount.force_z", "floor.feet.force_z",
+                                  "spine.L3L4.force_z", "spine.C0C1.force_z"],
+                          stop_time=1.0, output_interval=0.01)
+    assert np.max(np.abs(result["pelvis.rel_disp_z"])) < 1e-6
+    seat_mass = 0.0 if seat == "rigid" else 11.68 + 9.18  # thesis Table 2.2
+    carried = result["seat.mount.force_z"][-1] - result["floor.feet.force_z"][-1]
+    assert carried == pytest.approx((75.7 + seat_mass) * G, rel=1e-3)
+    # Compression (negative) larger in the lumbar spine than at the head (thesis 4.3).
+    assert result["spine.L3L4.force_z"][-1] < result["spine.C0C1.force_z"][-1] < 0.0
+
+
+def test_vertical_sine_moves_the_occupant_and_results_are_finite(vibration_fmu):
+    t = np.arange(0.0, 4.0, 0.005)
+    signal = np.array(list(zip(t, 2.0 * np.sin(2 * np.pi * 4.0 * t))), dtype=[("time", np.float64), ("floor.acc_z", np.float64)])
+    names = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "seat.surface.acc_z", "spine.L3L4.force_x"]
+    result = simulate_fmu(vibration_fmu, start_values={"occupant.model": MULTIBODY, "seat.type": 2}, input=signal,
+                          output=names, stop_time=4.0, output_interval=0.005)
+    for name in names:
+        assert np.all(np.isfinite(result[name])), name
+    steady = result["time"] > 2.0
+    # Near the car seat's 3.5 Hz resonance the body amplifies the floor motion.
+    assert np.max(np.abs(result["head.acc_z"][steady])) > 2.0
