@@ -420,6 +420,12 @@ impl FmuModel for HumanSeatVibration {
         Ok(())
     }
 
+    fn update_outputs(&mut self) {
+        if let Some(sim) = self.multibody.as_mut() {
+            sim.update_outputs();
+        }
+    }
+
     fn save_state(&self, out: &mut Vec<f64>) {
         out.extend([self.occupant.state.z_m, self.occupant.state.z_dot_m_per_s]);
         if let Some(sim) = self.multibody() {

@@ -11,6 +11,32 @@ pub struct Curve {
     points: Vec<(f64, f64)>,
 }
 
+/// A curve resampled on an even grid for constant-time evaluation in the
+/// contact loop (the grid is fine enough to keep every breakpoint of the
+/// tissue and seat curves within a few per cent of a segment).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SampledCurve {
+    dx: f64,
+    y: Vec<f64>,
+}
+
+impl SampledCurve {
+    const SAMPLES: usize = 1024;
+
+    pub fn new(curve: &Curve) -> SampledCurve {
+        let x_end = curve.points.last().map_or(1.0, |p| p.0);
+        let dx = x_end / Self::SAMPLES as f64;
+        SampledCurve { dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
+    }
+
+    pub fn value(&self, x: f64) -> f64 {
+        let u = (x / self.dx).max(0.0);
+        let i = (u as usize).min(self.y.len() - 2);
+        let w = u - i as f64;
+        self.y[i] + w * (self.y[i + 1] - self.y[i])
+    }
+}
+
 impl Curve {
     pub fn new(mut points: Vec<(f64, f64)>) -> Result<Curve, String> {
         if points.first() != Some(&(0.0, 0.0)) {
@@ -68,11 +94,17 @@ impl Curve {
 pub struct ContactLaw {
     pub loading: Curve,
     pub unloading: Curve,
+    sampled: [SampledCurve; 2],
 }
 
 impl ContactLaw {
+    pub fn new(loading: Curve, unloading: Curve) -> ContactLaw {
+        let sampled = [SampledCurve::new(&loading), SampledCurve::new(&unloading)];
+        ContactLaw { loading, unloading, sampled }
+    }
+
     pub fn elastic(curve: Curve) -> ContactLaw {
-        ContactLaw { unloading: curve.clone(), loading: curve }
+        ContactLaw::new(curve.clone(), curve)
     }
 
     /// Two laws in series: at each pressure their penetrations add. `None` is a
@@ -85,7 +117,7 @@ impl ContactLaw {
             pressures.dedup();
             Curve { points: pressures.into_iter().map(|p| (a.inverse(p) + b.inverse(p), p)).collect() }
         };
-        ContactLaw { loading: combine(&self.loading, &other.loading), unloading: combine(&self.unloading, &other.unloading) }
+        ContactLaw::new(combine(&self.loading, &other.loading), combine(&self.unloading, &other.unloading))
     }
 
     /// Elastic pressure at penetration `d` given the deepest penetration `d_max`
@@ -96,10 +128,11 @@ impl ContactLaw {
         if d <= 0.0 {
             return 0.0;
         }
+        let [loading, unloading] = &self.sampled;
         if d >= d_max {
-            return self.loading.value(d);
+            return loading.value(d);
         }
-        self.loading.value(d_max) * self.unloading.value(d) / self.unloading.value(d_max)
+        loading.value(d_max) * unloading.value(d) / unloading.value(d_max)
     }
 }
 
@@ -113,9 +146,15 @@ mod tests {
     use super::*;
 
     fn law() -> ContactLaw {
-        ContactLaw {
-            loading: Curve::new(vec![(0.01, 1000.0), (0.02, 3000.0)]).unwrap(),
-            unloading: Curve::new(vec![(0.01, 400.0), (0.02, 3000.0)]).unwrap(),
+        ContactLaw::new(Curve::new(vec![(0.01, 1000.0), (0.02, 3000.0)]).unwrap(), Curve::new(vec![(0.01, 400.0), (0.02, 3000.0)]).unwrap())
+    }
+
+    #[test]
+    fn sampled_curves_agree_with_the_exact_ones() {
+        let c = Curve::exponential(400.0, 0.004, 0.024, 48);
+        let s = SampledCurve::new(&c);
+        for x in [0.0, 0.0013, 0.01, 0.0239, 0.03] {
+            assert!((s.value(x) - c.value(x)).abs() <= 1e-3 * c.value(x).max(1.0), "{x}: {} vs {}", s.value(x), c.value(x));
         }
     }
 

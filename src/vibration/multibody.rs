@@ -156,6 +156,8 @@ pub struct Kinematics {
     rotation: Vec<Rotation>,
     velocity: Vec<Vec2>,
     rate: Vec<f64>,
+    /// Per surface: origin, tangent and normal in floor axes.
+    surface: Vec<[Vec2; 3]>,
 }
 
 impl Kinematics {
@@ -239,11 +241,16 @@ impl System {
         }
         k.rotation.clear();
         k.rotation.extend(k.pose.iter().map(|p| Rotation::new(p.angle)));
+        k.surface.clear();
+        for surface in &self.surfaces {
+            let (sp, sr, _, _) = Self::frame(k, surface.body);
+            k.surface.push([sp.position + sr.apply(surface.origin), sr.apply(surface.tangent), sr.apply(surface.normal)]);
+        }
     }
 
     /// Pose, rotation, velocity and rate of body `b` (the floor for `None`).
     fn frame(k: &Kinematics, b: Option<usize>) -> (Pose, Rotation, Vec2, f64) {
-        b.map_or((Pose::ORIGIN, Rotation::new(0.0), Vec2::zeros(), 0.0), |i| (k.pose[i], k.rotation[i], k.velocity[i], k.rate[i]))
+        b.map_or((Pose::ORIGIN, Rotation::IDENTITY, Vec2::zeros(), 0.0), |i| (k.pose[i], k.rotation[i], k.velocity[i], k.rate[i]))
     }
 
     /// Material velocity of the point at frame position `p` on body `b`.
@@ -286,11 +293,9 @@ impl System {
 
     /// Penetration `d`, position along the surface `s`, point and surface axes.
     fn contact_geometry(&self, k: &Kinematics, c: &ContactPoint) -> (f64, f64, Vec2, Vec2, Vec2) {
-        let surface = &self.surfaces[c.surface];
-        let (sp, sr, _, _) = Self::frame(k, surface.body);
+        let [origin, t, n] = k.surface[c.surface];
         let p = k.point(c.body, c.point);
-        let (t, n) = (sr.apply(surface.tangent), sr.apply(surface.normal));
-        let rel = p - sp.position - sr.apply(surface.origin);
+        let rel = p - origin;
         (-rel.dot(&n), rel.dot(&t), p, t, n)
     }
 
@@ -314,14 +319,18 @@ impl System {
                 Hysteresis::Settling(_) => 0.0,
                 Hysteresis::Active(m) => m.d_max[i],
             };
-            let zones = surface.zones.iter().filter(|z| s >= z.from_m && s <= z.to_m);
-            let wings: f64 = zones.clone().filter(|z| z.width_fraction < 1.0).map(|z| z.width_fraction).sum();
-            let pressure: f64 = zones
-                .map(|z| {
-                    let share = if z.width_fraction < 1.0 { z.width_fraction } else { 1.0 - wings };
-                    share * (z.laws[c.tissue].pressure(d, d_max) + z.damping_n_s_per_m3[c.tissue] * d_rate)
-                })
-                .sum();
+            // The wings carry their width share of the strip, the centre part the rest.
+            let (mut centre, mut wings, mut wing_pressure) = (0.0, 0.0, 0.0);
+            for z in surface.zones.iter().filter(|z| s >= z.from_m && s <= z.to_m) {
+                let p = z.laws[c.tissue].pressure(d, d_max) + z.damping_n_s_per_m3[c.tissue] * d_rate;
+                if z.width_fraction < 1.0 {
+                    wings += z.width_fraction;
+                    wing_pressure += z.width_fraction * p;
+                } else {
+                    centre += p;
+                }
+            }
+            let pressure = (1.0 - wings) * centre + wing_pressure;
             let normal = pressure.max(0.0) * c.area_m2;
             let stick = -c.area_m2 * (STICK_STIFFNESS_N_PER_M3 * (s - memory.anchor[i]) + STICK_DAMPING_N_S_PER_M3 * v.dot(&t));
             let limit = surface.friction * normal;
@@ -484,8 +493,7 @@ impl System {
         let mut integrator = Integrator::new(self);
         let h = 2.5e-4;
         for _ in 0..(max_settling_s / h).ceil() as usize {
-            integrator.step(self, y, h, |_| FloorInput::default(), Hysteresis::Settling(memory));
-            self.remember(&integrator.loads, memory);
+            integrator.step(self, y, h, |_| FloorInput::default(), true, memory);
             let bleed = (-RELAXATION_RATE_PER_S * h).exp();
             y[nv..2 * nv].iter_mut().for_each(|v| *v *= bleed);
             if y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
@@ -552,6 +560,14 @@ impl System {
     }
 }
 
+fn mode(settling: bool, m: &ContactMemory) -> Hysteresis<'_> {
+    if settling {
+        Hysteresis::Settling(m)
+    } else {
+        Hysteresis::Active(m)
+    }
+}
+
 /// Classical Runge–Kutta on a `System`, with buffers kept between steps.
 #[derive(Clone, Debug)]
 pub struct Integrator {
@@ -566,10 +582,14 @@ impl Integrator {
         Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads() }
     }
 
-    /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`.
-    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, hysteresis: Hysteresis) {
+    /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`. The
+    /// first stage, at the state the last step ended in, also updates the
+    /// contact memory, so no extra evaluation is spent on it.
+    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory) {
         let [k1, k2, k3, k4] = &mut self.k;
-        system.derivative(y, &input(0.0), hysteresis, k1, &mut self.loads);
+        system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
+        system.remember(&self.loads, memory);
+        let hysteresis = mode(settling, memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {
             *s = yi + 0.5 * h * ki;
         }

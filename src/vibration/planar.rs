@@ -18,6 +18,8 @@ pub struct Rotation {
 }
 
 impl Rotation {
+    pub const IDENTITY: Rotation = Rotation { c: 1.0, s: 0.0 };
+
     pub fn new(angle: f64) -> Rotation {
         let (s, c) = angle.sin_cos();
         Rotation { c, s }

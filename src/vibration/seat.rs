@@ -153,7 +153,7 @@ impl Part {
                 from_m: z.from_m,
                 to_m: z.to_m,
                 width_fraction: z.width_fraction,
-                law: ContactLaw { loading: law(&z.loading), unloading: law(&z.unloading) },
+                law: ContactLaw::new(law(&z.loading), law(&z.unloading)),
             })
             .collect()
     }

@@ -28,8 +28,10 @@ pub struct SeatedVibration {
 const SETTLING_S: f64 = 3.0;
 /// Posture corrections: each shrinks the spine's deviation from the reference ~10×.
 const POSTURE_ITERATIONS: usize = 3;
-/// Stability of classical RK4: `|λ h| ≲ 2.6` for the fastest bushing mode.
-const RK4_STABLE: f64 = 2.4;
+/// Classical RK4 is stable to `|λ h| ≈ 2.6–2.8`; the margin covers what the
+/// per-bushing estimate leaves out (lever arms, contact): the reference
+/// occupant went unstable at 2.36/ω (0.9 ms) and is run at 2.0/ω.
+const RK4_STABLE: f64 = 2.0;
 
 impl SeatedVibration {
     pub fn new(seat: &SeatData, config: &Configuration) -> Result<SeatedVibration, String> {
@@ -64,8 +66,10 @@ impl SeatedVibration {
         occupant.system.settle(y, memory, SETTLING_S)
     }
 
-    /// The largest step RK4 stays stable with: the fastest bushing's
-    /// `ω + 2ζω`, from its stiffness, damping and the lighter of its bodies.
+    /// The largest step RK4 stays stable with: `|λ h|` within its stability
+    /// region for the fastest bushing mode, whose eigenvalue has modulus `ω`
+    /// when underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal
+    /// joints doubles stiffness and damping for its highest mode).
     pub fn stable_step(&self) -> f64 {
         let s = &self.occupant.system;
         let fastest = s
@@ -76,8 +80,12 @@ impl SeatedVibration {
                 let inv_inertia = 1.0 / s.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].inertia_kg_m2);
                 (0..3).map(move |i| {
                     let inv = if i < 2 { inv_mass } else { inv_inertia };
-                    // Neighbouring joints in a chain double the effective stiffness.
-                    (2.0 * b.stiffness[i] * inv).sqrt() + 2.0 * b.damping[i] * inv
+                    let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
+                    if sigma > omega {
+                        sigma + (sigma * sigma - omega * omega).sqrt()
+                    } else {
+                        omega
+                    }
                 })
             })
             .fold(0.0, f64::max);
@@ -88,20 +96,22 @@ impl SeatedVibration {
     pub fn step(&mut self, h: f64, input: FloorInput, rate: FloorInput) -> Result<(), String> {
         let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
         let system = &self.occupant.system;
-        self.integrator.step(system, &mut self.y, h, at, Hysteresis::Active(&self.memory));
+        self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
         self.input = at(h);
-        self.update_outputs();
-        self.occupant.system.remember(&self.loads, &mut self.memory);
         Ok(())
     }
 
-    fn update_outputs(&mut self) {
+    /// Evaluate the loads and accelerations the output functions report; call
+    /// after stepping and before reading outputs.
+    pub fn update_outputs(&mut self) {
         let system = &self.occupant.system;
         system.derivative(&self.y, &self.input, Hysteresis::Active(&self.memory), &mut self.dy, &mut self.loads);
     }
+
+
 
     /// Absolute acceleration, floor axes, of a body-local site.
     pub fn acceleration(&self, body: usize, site: Vec2) -> Vec2 {
@@ -217,6 +227,7 @@ mod tests {
             for _ in 0..(1.0 / h) as usize {
                 sim.step(h, FloorInput::default(), FloorInput::default()).unwrap();
             }
+            sim.update_outputs();
             let (z, v) = sim.pelvis_motion_z();
             assert!(z.abs() < 1e-6 && v.abs() < 1e-5, "{name}: pelvis drifted {z} m, {v} m/s");
             let weight = (sim.occupant.occupant_mass_kg + sim.occupant.seat_mass_kg) * 9.81;
