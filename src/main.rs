@@ -1,12 +1,10 @@
 //! `seatcomfort` command line: export the FMUs, regenerate the committed model
 //! descriptions, run the default simulation and the benchmarks.
 
-use seatcomfort::analysis::frf::Overlap;
-use seatcomfort::analysis::peaks::{extrema, largest_peak, Kind};
-use seatcomfort::analysis::scores::{frequency_score, LINEAR_DOMAIN_HZ};
+use seatcomfort::analysis::scores::LINEAR_DOMAIN_HZ;
+use seatcomfort::analysis::validation;
 use seatcomfort::analysis::plot::{Band, Curve, Plot};
-use seatcomfort::analysis::shaker::{frequency_responses, FLOOR_ACCELERATION};
-use seatcomfort::analysis::{csv, FrequencyResponse, ShakerTest, SineTest, Sweep};
+use seatcomfort::analysis::{csv, SineTest, Sweep};
 use seatcomfort::importer::Fmu;
 use seatcomfort::models;
 use seatcomfort::vibration::analytical::{Parameters, Seat};
@@ -19,7 +17,8 @@ const USAGE: &str = "usage: seatcomfort <command>
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
-  bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU";
+  bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
+                              the 60 s reference sweep through the multibody occupant";
 
 fn repository() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -83,82 +82,46 @@ fn demo() -> Result<(), String> {
 
 /// Export, then drive the vibration FMU with the reference sweep on both seats;
 /// write the records, the seat-to-pelvis FRFs and a plot into `out`.
-/// Thesis targets the shaker command compares with (thesis-targets.json
-/// `vibration_experiment_ch3.resonances_hz`, `spinal_loads_ch4`), checked
-/// against the file by `tests/harness.rs`.
-pub struct SeatTargets {
-    pub name: &'static str,
-    pub seat_type: f64,
-    /// (transmissibility, volunteer peak frequency used for the §7.3 score, MADYMO score)
-    pub peaks: [(&'static str, f64, f64); 3],
-    pub l3l4_compression_n: f64,
-    pub l3l4_shear_n: f64,
-}
-
-const SEATS: [SeatTargets; 2] = [
-    SeatTargets { name: "rigid", seat_type: 1.0, peaks: [("pelvis", 7.5, 98.0), ("T1", 7.0, 94.0), ("head", 5.0, 13.0)], l3l4_compression_n: 581.0, l3l4_shear_n: 95.0 },
-    SeatTargets { name: "standard", seat_type: 2.0, peaks: [("pelvis", 3.5, 99.0), ("T1", 3.25, 95.0), ("head", 3.5, 99.0)], l3l4_compression_n: 852.0, l3l4_shear_n: 147.0 },
-];
-
 /// The thesis's shaker experiment (§3.2, Ch. 4) on the multibody occupant
-/// through the packaged FMU: transmissibilities, their peaks and §7.3
-/// frequency scores, and the L3-L4 loads, next to the thesis's numbers.
+/// through the packaged FMU, next to the thesis's numbers.
 fn shaker(out: &Path) -> Result<(), String> {
     export(&repository().join("fmu"))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
     let sweep = Sweep::thesis();
-    let signal = |t| sweep.acceleration(t);
     println!("sweep {:.1}-{:.0} Hz in {} s, rms 2.35 m/s2, peak 0.4 g, stroke ±{:.1} mm (corner {:.2} Hz)", sweep.f_start_hz, sweep.f_end_hz, sweep.duration_s, 1e3 * sweep.stroke_m, sweep.corner_frequency_hz());
-    let outputs = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "spine.L3L4.force_z", "spine.L3L4.force_x"];
-    let pairs = [(FLOOR_ACCELERATION, "pelvis.acc_z"), (FLOOR_ACCELERATION, "T1.acc_z"), (FLOOR_ACCELERATION, "head.acc_z"), ("pelvis.acc_z", "T1.acc_z"), ("pelvis.acc_z", "head.acc_z")];
-    let labels = ["seat_to_pelvis", "seat_to_T1", "seat_to_head", "pelvis_to_T1", "pelvis_to_head"];
     let mut plot = Plot::new("Multibody occupant: seat-to-human transmissibility, reference sweep", "frequency [Hz]", "|H| [-]");
-    plot.x_range = Some((0.0, 15.0));
+    plot.x_range = Some((0.0, 12.0));
     plot.bands.push(Band { label: "linear domain".into(), from: LINEAR_DOMAIN_HZ.0, to: LINEAR_DOMAIN_HZ.1 });
-    for seat in &SEATS {
-        let instance = fmu.instantiate("shaker")?;
-        instance.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", seat.seat_type)])?;
-        let started = Instant::now();
-        let series = ShakerTest::new(&signal, sweep.duration_s, &outputs).run(&instance)?;
-        let elapsed = started.elapsed().as_secs_f64();
-        write(&out.join(format!("record_multibody_{}.csv", seat.name)), &|w| csv::write_time_series(w, &series))?;
-        let responses = frequency_responses(&series, &pairs, 4000, Overlap::ThreeQuarters)?;
-        write(&out.join(format!("frf_multibody_{}.csv", seat.name)), &|w| csv::write_frequency_responses(w, &labels, &responses))?;
-        println!("\n{} seat ({:.2} s for the {} s sweep, {:.0}x real time)", seat.name, elapsed, sweep.duration_s, sweep.duration_s / elapsed);
-        println!("{:>16} {:>10} {:>8} {:>11} {:>11} {:>9}", "FRF", "peak [Hz]", "|H|", "volunteers", "score [%]", "MADYMO");
-        for (k, (label, frf)) in labels.iter().zip(&responses).enumerate() {
-            let (f, magnitude) = linear_domain(frf);
-            let Some(peak) = largest_peak(&f, &magnitude, LINEAR_DOMAIN_HZ) else { continue };
-            let minima: Vec<String> = extrema(&f, &magnitude, LINEAR_DOMAIN_HZ, 0.1 * peak.value).iter().filter(|e| e.kind == Kind::Minimum).map(|e| format!("{:.2}", e.frequency_hz)).collect();
-            let target = seat.peaks.get(k).filter(|_| k < 3);
-            let (volunteers, score, madymo) = match target {
-                Some((_, f_test, madymo)) => (format!("{f_test:.2}"), format!("{:.0}", frequency_score(*f_test, peak.frequency_hz, LINEAR_DOMAIN_HZ.1 - LINEAR_DOMAIN_HZ.0)), format!("{madymo:.0}")),
-                None => ("-".into(), "-".into(), "-".into()),
+    let mut results = Vec::new();
+    for seat in &validation::SEATS {
+        let result = validation::shake_multibody(&fmu, seat, &[])?;
+        let labels: Vec<&str> = validation::TRANSMISSIBILITIES.iter().map(|t| t.0).collect();
+        write(&out.join(format!("record_multibody_{}.csv", seat.name)), &|w| csv::write_time_series(w, &result.record))?;
+        write(&out.join(format!("frf_multibody_{}.csv", seat.name)), &|w| csv::write_frequency_responses(w, &labels, &result.responses))?;
+        println!("\n{} seat ({:.2} s for the {} s sweep)", seat.name, result.wall_time_s, sweep.duration_s);
+        println!("{:>16} {:>10} {:>8} {:>11} {:>11} {:>9}", "transmissibility", "peak [Hz]", "|H|", "volunteers", "score [%]", "MADYMO");
+        let scores = result.frequency_scores(seat);
+        for (k, t) in result.transmissibilities.iter().enumerate() {
+            let (volunteers, score, madymo) = match k {
+                0..=2 => (format!("{:.2}", seat.volunteer_peak_hz[k]), format!("{:.0}", scores[k]), format!("{:.0}", seat.madymo_frequency_score[k])),
+                _ => ("-".into(), "-".into(), "-".into()),
             };
-            println!("{label:>16} {:>10.2} {:>8.3} {volunteers:>11} {score:>11} {madymo:>9}   minima {}", peak.frequency_hz, peak.value, minima.join(", "));
+            println!("{:>16} {:>10.2} {:>8.3} {volunteers:>11} {score:>11} {madymo:>9}", t.name, t.peak.frequency_hz, t.peak.value);
             if k < 3 {
-                plot.curves.push(Curve { label: format!("{} {label}", seat.name), x: f, y: magnitude, dashed: seat.seat_type == 2.0 });
+                plot.curves.push(Curve { label: format!("{} {}", seat.name, t.name), x: t.frequency_hz.clone(), y: t.magnitude.clone(), dashed: seat.seat_type == 2.0 });
             }
         }
-        let compression = -series.column("spine.L3L4.force_z")?.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-        let shear = series.column("spine.L3L4.force_x")?;
-        let (anterior, posterior) = (shear.iter().fold(0.0f64, |m, v| m.max(*v)), -shear.iter().fold(0.0f64, |m, v| m.min(*v)));
-        println!("L3-L4 peak compression {compression:.0} N (thesis {:.0} N, {:+.0} %); peak shear anterior {anterior:.0} N, posterior {posterior:.0} N (thesis {:.0} N)",
-            seat.l3l4_compression_n, 100.0 * (compression / seat.l3l4_compression_n - 1.0), seat.l3l4_shear_n);
+        results.push(result);
+    }
+    println!("\n{:>9}  {:<62} {:<44} met", "seat", "thesis target", "model");
+    for c in validation::checks(&results[0], &results[1]) {
+        println!("{:>9}  {:<62} {:<44} {}", c.seat, c.target, c.model, if c.met { "yes" } else { "NO" });
     }
     let svg = out.join("transmissibility_multibody.svg");
     std::fs::write(&svg, plot.to_svg()).map_err(|e| format!("{}: {e}", svg.display()))?;
     println!("\nwrote {}", out.display());
     Ok(())
-}
-
-/// Frequencies and |H| of `frf` inside the thesis's linear domain.
-fn linear_domain(frf: &FrequencyResponse) -> (Vec<f64>, Vec<f64>) {
-    (0..frf.frequency_hz.len())
-        .filter(|k| frf.frequency_hz[*k] >= LINEAR_DOMAIN_HZ.0 - 0.5 && frf.frequency_hz[*k] <= LINEAR_DOMAIN_HZ.1 + 0.5)
-        .map(|k| (frf.frequency_hz[k], frf.h[k].norm()))
-        .unzip()
 }
 
 /// Create `path` and fill it with `content`.
@@ -190,6 +153,20 @@ fn bench(steps: usize) -> Result<(), String> {
     let median = per_step_ns[per_step_ns.len() / 2];
     println!("HumanSeatVibration fmi2SetReal + fmi2DoStep(h = 1 ms): median {median:.0} ns per step over {} batches of {batch}", per_step_ns.len());
     println!("  min {:.0} ns, max {:.0} ns; real-time factor at the median: {:.0}x", per_step_ns[0], per_step_ns[per_step_ns.len() - 1], 1e-3 / (median * 1e-9));
+    bench_multibody(&fmu)
+}
+
+/// Wall time of the thesis's 60 s sweep through the multibody occupant
+/// (200 Hz communication, inputs with slopes, five outputs read per step).
+fn bench_multibody(fmu: &Fmu) -> Result<(), String> {
+    const RUNS: usize = 5;
+    for seat in &validation::SEATS {
+        let mut times: Vec<f64> = (0..RUNS).map(|_| validation::shake_multibody(fmu, seat, &[]).map(|r| r.wall_time_s)).collect::<Result<_, _>>()?;
+        times.sort_by(f64::total_cmp);
+        let median = times[RUNS / 2];
+        println!("multibody occupant, {} seat, 60 s reference sweep: median {median:.3} s over {RUNS} runs (min {:.3}, max {:.3}); real-time factor {:.0}x",
+            seat.name, times[0], times[RUNS - 1], 60.0 / median);
+    }
     Ok(())
 }
 

@@ -16,6 +16,7 @@ pub mod plot;
 pub mod scores;
 pub mod shaker;
 pub mod sweep;
+pub mod validation;
 
 pub use frf::{estimate_frf, FrequencyResponse};
 pub use shaker::{ShakerTest, TimeSeries};

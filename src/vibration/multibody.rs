@@ -481,6 +481,10 @@ impl System {
     }
 }
 
+/// Static equilibrium: largest residual force accepted (N), Newton iterations, retries.
+const STATIC_TOLERANCE_N: f64 = 1e-6;
+const NEWTON_ITERATIONS: usize = 40;
+const SETTLING_RETRIES: usize = 3;
 /// Settling: velocities are bled off at this rate (1/s) until the occupant rests.
 const RELAXATION_RATE_PER_S: f64 = 20.0;
 
@@ -506,6 +510,19 @@ impl System {
         Ok(residual)
     }
 
+    /// `settle`, and when Newton's method stalls at a kink of the contact laws,
+    /// settle a little more from where it stopped and try again.
+    pub fn settle_robustly(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
+        let mut outcome = self.settle(y, memory, max_settling_s);
+        for _ in 0..SETTLING_RETRIES {
+            if outcome.is_ok() {
+                break;
+            }
+            outcome = self.settle(y, memory, 0.5);
+        }
+        outcome
+    }
+
     /// Generalized static forces `m a` at positions `q`, at rest, level floor.
     fn static_residual(&self, y: &[f64], memory: &ContactMemory, loads: &mut Loads, dy: &mut [f64]) -> Vec<f64> {
         self.derivative(y, &FloorInput::default(), Hysteresis::Settling(memory), dy, loads);
@@ -525,9 +542,12 @@ impl System {
         let nv = self.n_dof();
         let mut dy = vec![0.0; self.n_state()];
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        // The line search minimizes the squared residual, a smoother measure
+        // than the largest component across the kinks of the contact laws.
+        let merit = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
         let mut r = self.static_residual(y, memory, loads, &mut dy);
-        for _ in 0..50 {
-            if norm(&r) < 1e-7 {
+        for _ in 0..NEWTON_ITERATIONS {
+            if norm(&r) < STATIC_TOLERANCE_N {
                 return Ok(norm(&r));
             }
             let mut jacobian = nalgebra::DMatrix::<f64>::zeros(nv, nv);
@@ -549,7 +569,7 @@ impl System {
                     y[i] = start[i] + fraction * step[i];
                 }
                 let trial = self.static_residual(y, memory, loads, &mut dy);
-                if norm(&trial) < norm(&r) || fraction < 1e-4 {
+                if merit(&trial) < merit(&r) || fraction < 1e-4 {
                     r = trial;
                     break;
                 }

@@ -80,7 +80,7 @@ const LUMBAR: Region = Region {
     muscle: 300.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.5,
+    rotational_damping: 2.5,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
@@ -91,7 +91,7 @@ const THORACIC: Region = Region {
     muscle: 300.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.5,
+    rotational_damping: 2.5,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
@@ -185,8 +185,8 @@ fn tissues() -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 400.0, 0.004, 6000.0),
-        tissue("thigh", 400.0, 0.006, 6000.0),
+        tissue("buttocks", 400.0, 0.003, 10000.0),
+        tissue("thigh", 400.0, 0.006, 10000.0),
         tissue("back", 300.0, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
@@ -206,6 +206,10 @@ const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
 const HAND_ON_LAP: ([f64; 3], [f64; 3]) = ([5.0e3, 5.0e3, 0.0], [50.0, 50.0, 0.0]);
+/// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
+/// mid and upper thorax (no stiffness: the spine carries the static load);
+/// calibrated against the damping of the volunteers' seat-to-T1 response.
+const TRUNK_TISSUE: ([f64; 3], [f64; 3]) = ([0.0, 0.0, 0.0], [0.0, 400.0, 0.0]);
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.
@@ -379,6 +383,15 @@ impl SeatedOccupant {
         b.join("knee", Some(thigh), shank, knee, 0.0, KNEE);
         for x in [-0.04, 0.14] {
             b.contact(shank, ankle + l * Vec2::new(x, -0.07), 0.005, HEEL, FLOOR);
+        }
+
+        // The trunk's soft tissues (muscles, viscera) damp its motion over many
+        // levels at once; the discs' own damping acts level by level in series.
+        for level in ["T12", "T6", "T1"] {
+            let body = b.bodies.iter().position(|x| x.name == level).expect("spinal body");
+            // Between the centres of mass, so that the dampers do not pitch the bodies.
+            let joint = b.join(&format!("trunk tissue pelvis-{level}"), Some(pelvis), body, b.bodies[pelvis].pose0.position, 0.0, TRUNK_TISSUE);
+            b.bushings[joint].child_point = Vec2::zeros();
         }
 
         // Arms hanging from the shoulders, hands on the thighs (§4.2.2).

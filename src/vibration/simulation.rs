@@ -63,7 +63,7 @@ impl SeatedVibration {
                 system.bushings[j].neutral_angle += bend_ref - bend;
             }
         }
-        occupant.system.settle(y, memory, SETTLING_S)
+        occupant.system.settle_robustly(y, memory, SETTLING_S)
     }
 
     /// The largest step RK4 stays stable with: `|λ h|` within its stability

@@ -34,3 +34,32 @@ def test_vertical_sine_moves_the_occupant_and_results_are_finite(vibration_fmu):
     steady = result["time"] > 2.0
     # Near the car seat's 3.5 Hz resonance the body amplifies the floor motion.
     assert np.max(np.abs(result["head.acc_z"][steady])) > 2.0
+
+
+def shake(fmu, seat):
+    from signals import input_table, thesis_sweep
+    t = np.arange(0.0, 60.0, 0.005)
+    signal = input_table("floor.acc_z", t, thesis_sweep(t))
+    names = ["pelvis.acc_z", "head.acc_z", "spine.L3L4.force_z"]
+    result = simulate_fmu(fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS[seat]}, input=signal,
+                          output=names, stop_time=60.0, output_interval=0.005)
+    floor = np.interp(result["time"], t, signal["floor.acc_z"])
+    return result, floor
+
+
+def peak_hz(floor, response):
+    from signals import frf_magnitude
+    f, h = frf_magnitude(floor, response, 200.0)
+    band = (f >= 2.0) & (f <= 11.0)
+    return f[band][np.argmax(h[band])]
+
+
+def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis):
+    loads = thesis["spinal_loads_ch4"]["L3_L4_max"]
+    rigid, floor = shake(vibration_fmu, "rigid")
+    assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
+    assert -rigid["spine.L3L4.force_z"].min() == pytest.approx(loads["rigid_seat"]["compression_N"], rel=0.25)
+    car, floor = shake(vibration_fmu, "standard")
+    for name in ["pelvis.acc_z", "head.acc_z"]:
+        assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
+    assert -car["spine.L3L4.force_z"].min() == pytest.approx(loads["standard_car_seat"]["compression_N"], rel=0.25)

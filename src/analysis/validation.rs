@@ -1,0 +1,199 @@
+//! The thesis's shaker validation of the multibody occupant (§3.2, Ch. 4, §7.3)
+//! through a packaged `HumanSeatVibration` FMU: the reference sweep on the
+//! floor, transmissibilities by cross spectra, their peaks, the §7.3 frequency
+//! scores and the L3-L4 loads, next to the thesis's numbers.
+
+use super::frf::Overlap;
+use super::peaks::{extrema, largest_peak, Extremum, Kind};
+use super::scores::{frequency_score, LINEAR_DOMAIN_HZ};
+use super::shaker::{frequency_responses, FLOOR_ACCELERATION};
+use super::{FrequencyResponse, ShakerTest, Sweep, TimeSeries};
+use crate::importer::Fmu;
+
+/// One test seat with the thesis's numbers for it (thesis-targets.json:
+/// `vibration_experiment_ch3.resonances_hz`, `validation_scores_ch7`,
+/// `spinal_loads_ch4`; checked against the file by `tests/multibody_shaker.rs`).
+pub struct SeatTargets {
+    pub name: &'static str,
+    pub seat_type: f64,
+    /// Per seat-to-pelvis, -T1, -head: the volunteers' resonance used for the
+    /// §7.3 frequency score, and the MADYMO model's score (Table 7.1).
+    pub volunteer_peak_hz: [f64; 3],
+    pub madymo_frequency_score: [f64; 3],
+    pub l3l4_compression_n: f64,
+    pub l3l4_shear_n: f64,
+}
+
+pub const SEATS: [SeatTargets; 2] = [
+    SeatTargets {
+        name: "rigid",
+        seat_type: 1.0,
+        // Seat-to-pelvis: the two 75 kg volunteers; T1: no clear volunteer
+        // resonance, the MADYMO model's 6-8 Hz middle; head: first volunteer peak.
+        volunteer_peak_hz: [7.5, 7.0, 5.0],
+        madymo_frequency_score: [98.0, 94.0, 13.0],
+        l3l4_compression_n: 581.0,
+        l3l4_shear_n: 95.0,
+    },
+    SeatTargets {
+        name: "standard",
+        seat_type: 2.0,
+        volunteer_peak_hz: [3.5, 3.25, 3.5],
+        madymo_frequency_score: [99.0, 95.0, 99.0],
+        l3l4_compression_n: 852.0,
+        l3l4_shear_n: 147.0,
+    },
+];
+
+pub const TRANSMISSIBILITIES: [(&str, &str, &str); 5] = [
+    ("seat_to_pelvis", FLOOR_ACCELERATION, "pelvis.acc_z"),
+    ("seat_to_T1", FLOOR_ACCELERATION, "T1.acc_z"),
+    ("seat_to_head", FLOOR_ACCELERATION, "head.acc_z"),
+    ("pelvis_to_T1", "pelvis.acc_z", "T1.acc_z"),
+    ("pelvis_to_head", "pelvis.acc_z", "head.acc_z"),
+];
+
+/// A transmissibility inside the linear domain and what stands out in it.
+pub struct Transmissibility {
+    pub name: &'static str,
+    pub frequency_hz: Vec<f64>,
+    pub magnitude: Vec<f64>,
+    pub peak: Extremum,
+    /// Local extrema at least a tenth of the peak high (or deep).
+    pub extrema: Vec<Extremum>,
+}
+
+impl Transmissibility {
+    /// |H| at the frequency nearest `f_hz`.
+    pub fn at(&self, f_hz: f64) -> f64 {
+        let k = self.frequency_hz.iter().enumerate().min_by(|a, b| (a.1 - f_hz).abs().total_cmp(&(b.1 - f_hz).abs())).map_or(0, |(k, _)| k);
+        self.magnitude[k]
+    }
+
+    /// Largest |H| above `f_hz`.
+    pub fn max_above(&self, f_hz: f64) -> f64 {
+        self.frequency_hz.iter().zip(&self.magnitude).filter(|(f, _)| **f > f_hz).map(|(_, m)| *m).fold(0.0, f64::max)
+    }
+
+    pub fn minima(&self) -> impl Iterator<Item = &Extremum> {
+        self.extrema.iter().filter(|e| e.kind == Kind::Minimum)
+    }
+}
+
+pub struct ShakerResult {
+    pub record: TimeSeries,
+    pub responses: Vec<FrequencyResponse>,
+    pub transmissibilities: Vec<Transmissibility>,
+    /// Largest compression (positive N) and largest anterior and posterior
+    /// shear at L3-L4 over the sweep, static load included.
+    pub l3l4_compression_n: f64,
+    pub l3l4_anterior_shear_n: f64,
+    pub l3l4_posterior_shear_n: f64,
+    pub wall_time_s: f64,
+}
+
+impl ShakerResult {
+    /// The §7.3 frequency scores of seat-to-pelvis, -T1 and -head.
+    pub fn frequency_scores(&self, seat: &SeatTargets) -> [f64; 3] {
+        let domain = LINEAR_DOMAIN_HZ.1 - LINEAR_DOMAIN_HZ.0;
+        std::array::from_fn(|k| frequency_score(seat.volunteer_peak_hz[k], self.transmissibilities[k].peak.frequency_hz, domain))
+    }
+}
+
+/// 20 s Welch segments at 75 % overlap tile the 60 s sweep (see `frf`).
+const SEGMENT: usize = 4000;
+
+/// Run the reference sweep through the multibody occupant on `seat`.
+pub fn shake_multibody(fmu: &Fmu, seat: &SeatTargets, parameters: &[(&str, f64)]) -> Result<ShakerResult, String> {
+    let instance = fmu.instantiate("shaker")?;
+    let mut all = vec![("occupant.model", 2.0), ("seat.type", seat.seat_type)];
+    all.extend_from_slice(parameters);
+    instance.initialize(0.0, &all)?;
+    let sweep = Sweep::thesis();
+    let signal = |t| sweep.acceleration(t);
+    let outputs = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "spine.L3L4.force_z", "spine.L3L4.force_x"];
+    let started = std::time::Instant::now();
+    let record = ShakerTest::new(&signal, sweep.duration_s, &outputs).run(&instance)?;
+    let wall_time_s = started.elapsed().as_secs_f64();
+    let pairs: Vec<(&str, &str)> = TRANSMISSIBILITIES.iter().map(|(_, i, o)| (*i, *o)).collect();
+    let responses = frequency_responses(&record, &pairs, SEGMENT, Overlap::ThreeQuarters)?;
+    let transmissibilities = TRANSMISSIBILITIES.iter().zip(&responses).map(|((name, ..), frf)| linear_domain(name, frf)).collect::<Result<_, _>>()?;
+    let axial = record.column("spine.L3L4.force_z")?;
+    let shear = record.column("spine.L3L4.force_x")?;
+    Ok(ShakerResult {
+        l3l4_compression_n: -axial.iter().fold(f64::INFINITY, |m, v| m.min(*v)),
+        l3l4_anterior_shear_n: shear.iter().fold(0.0, |m: f64, v| m.max(*v)),
+        l3l4_posterior_shear_n: -shear.iter().fold(0.0, |m: f64, v| m.min(*v)),
+        record,
+        responses,
+        transmissibilities,
+        wall_time_s,
+    })
+}
+
+fn linear_domain(name: &'static str, frf: &FrequencyResponse) -> Result<Transmissibility, String> {
+    let (lo, hi) = LINEAR_DOMAIN_HZ;
+    let (frequency_hz, magnitude): (Vec<f64>, Vec<f64>) =
+        (0..frf.frequency_hz.len()).filter(|k| frf.frequency_hz[*k] >= lo && frf.frequency_hz[*k] <= hi).map(|k| (frf.frequency_hz[k], frf.h[k].norm())).unzip();
+    let peak = largest_peak(&frequency_hz, &magnitude, LINEAR_DOMAIN_HZ).ok_or_else(|| format!("{name}: no data in the linear domain"))?;
+    let extrema = extrema(&frequency_hz, &magnitude, LINEAR_DOMAIN_HZ, 0.1 * peak.value);
+    Ok(Transmissibility { name, frequency_hz, magnitude, peak, extrema })
+}
+
+/// One target of the list, with what the model gave.
+pub struct Check {
+    pub seat: &'static str,
+    pub target: &'static str,
+    pub model: String,
+    pub met: bool,
+}
+
+fn in_range(x: f64, (lo, hi): (f64, f64)) -> bool {
+    (lo..=hi).contains(&x)
+}
+
+fn maxima(t: &Transmissibility) -> String {
+    let peaks: Vec<String> = t.extrema.iter().filter(|e| e.kind == Kind::Maximum).map(|e| format!("{:.2}", e.frequency_hz)).collect();
+    format!("maxima at {} Hz", if peaks.is_empty() { format!("{:.2}", t.peak.frequency_hz) } else { peaks.join(", ") })
+}
+
+/// Every target of thesis Chapters 3-4 the model is held to, rigid seat then car seat.
+pub fn checks(rigid: &ShakerResult, car: &ShakerResult) -> Vec<Check> {
+    let (r, c) = (&rigid.transmissibilities, &car.transmissibilities);
+    let check = |seat, target, model: String, met| Check { seat, target, model, met };
+    let peak = |t: &Transmissibility| format!("peak {:.2} Hz, |H| {:.2}", t.peak.frequency_hz, t.peak.value);
+    let head_minimum = r[2].minima().find(|m| in_range(m.frequency_hz, (6.0, 8.5)));
+    let loads = |s: &ShakerResult, targets: &SeatTargets, posterior: bool| {
+        let shear = if posterior { s.l3l4_posterior_shear_n } else { s.l3l4_anterior_shear_n };
+        (
+            format!("{:.0} N ({:+.0} %)", s.l3l4_compression_n, 100.0 * (s.l3l4_compression_n / targets.l3l4_compression_n - 1.0)),
+            (s.l3l4_compression_n / targets.l3l4_compression_n - 1.0).abs() <= 0.25,
+            format!("{shear:.0} N (anterior {:.0}, posterior {:.0})", s.l3l4_anterior_shear_n, s.l3l4_posterior_shear_n),
+            in_range(shear / targets.l3l4_shear_n, (0.5, 2.0)),
+        )
+    };
+    let (rc, rc_ok, rs, rs_ok) = loads(rigid, &SEATS[0], false);
+    let (cc, cc_ok, cs, cs_ok) = loads(car, &SEATS[1], true);
+    let p2h_high = r[4].extrema.iter().any(|e| e.kind == Kind::Maximum && in_range(e.frequency_hz, (9.5, 11.0)));
+    let p2h_low = r[4].extrema.iter().chain(std::iter::once(&r[4].peak)).any(|e| e.kind == Kind::Maximum && in_range(e.frequency_hz, (4.0, 6.0)));
+    vec![
+        check("rigid", "seat-to-pelvis: one peak in 6.5-9 Hz", peak(&r[0]), in_range(r[0].peak.frequency_hz, (6.5, 9.0))),
+        check("rigid", "seat-to-head: peak in 4-6 Hz", peak(&r[2]), in_range(r[2].peak.frequency_hz, (4.0, 6.0))),
+        check("rigid", "seat-to-head: minimum in 6-8.5 Hz", head_minimum.map_or("none".into(), |m| format!("minimum {:.2} Hz", m.frequency_hz)), head_minimum.is_some()),
+        check("rigid", "seat-to-head: rises again toward 11-13 Hz", format!("|H| 11 Hz {:.2} vs minimum {:.2}", r[2].at(11.0), head_minimum.map_or(f64::NAN, |m| m.value)),
+            head_minimum.is_some_and(|m| r[2].at(11.0) > m.value)),
+        check("rigid", "pelvis-to-head: peaks near 5 and 10-11 Hz", maxima(&r[4]), p2h_low && p2h_high),
+        check("rigid", "L3-L4 peak compression within 25 % of 581 N", rc, rc_ok),
+        check("rigid", "L3-L4 peak shear within a factor 2 of 95 N (anterior)", rs, rs_ok),
+        check("standard", "seat-to-pelvis: peak in 3-4 Hz", peak(&c[0]), in_range(c[0].peak.frequency_hz, (3.0, 4.0))),
+        check("standard", "seat-to-T1: peak in 3-4 Hz", peak(&c[1]), in_range(c[1].peak.frequency_hz, (3.0, 4.0))),
+        check("standard", "seat-to-head: peak in 3-4 Hz", peak(&c[2]), in_range(c[2].peak.frequency_hz, (3.0, 4.0))),
+        check("standard", "first peaks higher than on the rigid seat (pelvis, T1, head)",
+            format!("{:.2}/{:.2}/{:.2} vs {:.2}/{:.2}/{:.2}", c[0].peak.value, c[1].peak.value, c[2].peak.value, r[0].peak.value, r[1].peak.value, r[2].peak.value),
+            (0..3).all(|k| c[k].peak.value > r[k].peak.value)),
+        check("standard", "seat-to-head above 6 Hz below its value at 2 Hz", format!("max {:.2} vs {:.2}", c[2].max_above(6.0), c[2].at(2.0)), c[2].max_above(6.0) < c[2].at(2.0)),
+        check("standard", "pelvis-to-T1: peak near 5 Hz", peak(&c[3]), in_range(c[3].peak.frequency_hz, (4.0, 6.0))),
+        check("standard", "L3-L4 peak compression within 25 % of 852 N", cc, cc_ok),
+        check("standard", "L3-L4 peak shear within a factor 2 of 147 N (posterior)", cs, cs_ok),
+    ]
+}
