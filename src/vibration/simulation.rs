@@ -6,10 +6,13 @@ use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads}
 use super::occupant::{Configuration, SeatedOccupant};
 use super::planar::{rotate, Vec2};
 use super::seat::SeatData;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 pub struct SeatedVibration {
-    pub occupant: SeatedOccupant,
+    /// The model itself, shared: an FMU clones the simulation at every step
+    /// to roll back a failed one, and only the state below needs copying.
+    pub occupant: Arc<SeatedOccupant>,
     /// Multibody state `[q, v, φ, φ̇]`.
     pub y: Vec<f64>,
     pub memory: ContactMemory,
@@ -39,6 +42,7 @@ impl SeatedVibration {
         let mut y = occupant.system.reference_state();
         let mut memory = occupant.system.fresh_memory(&y);
         let settling_residual_n = Self::hold_posture(&mut occupant, &mut y, &mut memory)?;
+        let occupant = Arc::new(occupant);
         let system = &occupant.system;
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
