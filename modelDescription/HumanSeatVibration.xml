@@ -48,6 +48,7 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="m/s1.75"/>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="OccupantModel" description="Which occupant model carries the seat loads">
@@ -209,6 +210,27 @@
     </ScalarVariable>
     <ScalarVariable name="floor.feet.force_z" valueReference="217" description="Vertical force of the feet on the floor, down negative (multibody)" causality="output" variability="continuous">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.a_w" valueReference="230" description="ISO 2631-1 Wk-weighted r.m.s. of the vertical pelvis acceleration since the start (thesis 6.2 takes the pelvis as the seat surface)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.running_rms" valueReference="231" description="Running r.m.s. of the Wk-weighted pelvis acceleration, tau = 1 s (ISO 2631-1 6.3.1)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.mtvv" valueReference="232" description="Maximum transient vibration value so far: largest running r.m.s." causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.vdv" valueReference="233" description="Vibration dose value so far, (integral of a_w^4)^(1/4)" causality="output" variability="continuous">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat_ratio" valueReference="234" description="SEAT value so far: Wb-weighted r.m.s. of pelvis over floor (display in %); 0 while the floor is at rest" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.crest_factor" valueReference="235" description="Crest factor of the Wk-weighted pelvis acceleration so far (0 before any motion)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.class" valueReference="236" description="Most severe ISO 2631-1 comfort class (thesis Table 6.1) containing comfort.a_w: 0 not uncomfortable ... 5 extremely uncomfortable" causality="output" variability="discrete">
+      <Integer min="0" max="5"/>
     </ScalarVariable>
     <ScalarVariable name="spine.L5S1.force_x" valueReference="400" description="Anterior (+) / posterior (-) shear force at L5S1 (multibody)" causality="output" variability="continuous">
       <Real unit="N"/>
@@ -483,6 +505,13 @@
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -569,6 +598,13 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

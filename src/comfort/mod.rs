@@ -18,6 +18,7 @@
 
 pub mod class;
 pub mod filter;
+pub mod live;
 pub mod metrics;
 pub mod monitor;
 pub mod psd;

@@ -79,8 +79,8 @@ struct UnitDefinitions {
 struct UnitXml {
     #[serde(rename = "@name")]
     name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base_unit: BaseUnit,
+    #[serde(rename = "BaseUnit", skip_serializing_if = "Option::is_none")]
+    base_unit: Option<BaseUnit>,
     #[serde(rename = "DisplayUnit")]
     display_units: Vec<DisplayUnit>,
 }
@@ -328,7 +328,7 @@ fn unit_definitions<M>(vars: &[Variable<M>]) -> UnitDefinitions {
         .filter(|u| used.contains(&u.name))
         .map(|u| UnitXml {
             name: u.name,
-            base_unit: BaseUnit { kg: u.kg, m: u.m, s: u.s, rad: u.rad },
+            base_unit: u.has_base_unit.then_some(BaseUnit { kg: u.kg, m: u.m, s: u.s, rad: u.rad }),
             display_units: u.display.iter().map(|(name, factor)| DisplayUnit { name, factor: *factor }).collect(),
         })
         .collect();

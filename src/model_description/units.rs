@@ -8,12 +8,19 @@ pub struct Unit {
     pub m: i32,
     pub s: i32,
     pub rad: i32,
+    /// Whether the exponents apply: a unit with a fractional exponent (VDV's
+    /// m/s^1.75) has no FMI BaseUnit.
+    pub has_base_unit: bool,
     /// `(name, factor)`: display value = factor × SI value.
     pub display: &'static [(&'static str, f64)],
 }
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32, display: &'static [(&'static str, f64)]) -> Unit {
-    Unit { name, kg, m, s, rad, display }
+    Unit { name, kg, m, s, rad, has_base_unit: true, display }
+}
+
+const fn unit_without_base(name: &'static str) -> Unit {
+    Unit { name, kg: 0, m: 0, s: 0, rad: 0, has_base_unit: false, display: &[] }
 }
 
 pub const UNITS: &[Unit] = &[
@@ -35,6 +42,7 @@ pub const UNITS: &[Unit] = &[
     unit("N.m/rad", 1, 2, -2, -1, &[]),
     unit("N.m.s/rad", 1, 2, -1, -1, &[]),
     unit("Pa", 1, -1, -2, 0, &[("kPa", 1e-3), ("MPa", 1e-6)]),
+    unit_without_base("m/s1.75"),
 ];
 
 pub fn find(name: &str) -> Option<&'static Unit> {

@@ -8,6 +8,7 @@ use crate::fmi2::model::{
     Access, Causality, DefaultExperiment, EnumerationType, FmuModel, InputRates, ModelError, ModelInfo, Variability,
     Variable,
 };
+use crate::comfort::live::LiveComfort;
 use crate::vibration::analytical::{AnalyticalOccupant, Parameters, Seat};
 use crate::vibration::multibody::FloorInput;
 use crate::vibration::occupant::Configuration;
@@ -35,6 +36,10 @@ pub struct HumanSeatVibration {
     cushion_thickness_m: f64,
     resources: Option<PathBuf>,
     multibody: Option<Box<SeatedVibration>>,
+    /// ISO 2631-1 comfort of the pelvis acceleration so far (thesis 6.2 takes
+    /// the pelvis as the seat surface), sampled at every internal step.
+    comfort: LiveComfort,
+    elapsed_s: f64,
 }
 
 const OCCUPANT_ANALYTICAL: i32 = 1;
@@ -220,7 +225,7 @@ macro_rules! variable_table {
     };
 }
 
-const N_VARIABLES: usize = 17 + 11 + 16 + 3 * 21;
+const N_VARIABLES: usize = 17 + 11 + 16 + 7 + 3 * 21;
 
 static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!([
 
@@ -318,6 +323,25 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
     output!(215, "seat.backrest.force_x", "N", |m| m.mb(|s| s.surface_force(1).x), "Fore-aft force of the occupant on the backrest, rearward negative (multibody)"),
     output!(216, "seat.backrest.force_z", "N", |m| m.mb(|s| s.surface_force(1).y), "Vertical force of the occupant on the backrest (multibody)"),
     output!(217, "floor.feet.force_z", "N", |m| m.mb(|s| s.surface_force(2).y), "Vertical force of the feet on the floor, down negative (multibody)"),
+    output!(230, "comfort.a_w", "m/s2", |m| m.comfort.monitor.a_w_rms(),
+        "ISO 2631-1 Wk-weighted r.m.s. of the vertical pelvis acceleration since the start (thesis 6.2 takes the pelvis as the seat surface)"),
+    output!(231, "comfort.running_rms", "m/s2", |m| m.comfort.monitor.running_rms(), "Running r.m.s. of the Wk-weighted pelvis acceleration, tau = 1 s (ISO 2631-1 6.3.1)"),
+    output!(232, "comfort.mtvv", "m/s2", |m| m.comfort.monitor.mtvv(), "Maximum transient vibration value so far: largest running r.m.s."),
+    output!(233, "comfort.vdv", "m/s1.75", |m| m.comfort.monitor.vdv(), "Vibration dose value so far, (integral of a_w^4)^(1/4)"),
+    output!(234, "comfort.seat_ratio", "1", |m| m.comfort.monitor.seat_percent().map_or(0.0, |p| p / 100.0),
+        "SEAT value so far: Wb-weighted r.m.s. of pelvis over floor (display in %); 0 while the floor is at rest"),
+    output!(235, "comfort.crest_factor", "1", |m| m.comfort.monitor.crest_factor().unwrap_or(0.0), "Crest factor of the Wk-weighted pelvis acceleration so far (0 before any motion)"),
+    Variable {
+        name: "comfort.class",
+        value_reference: 236,
+        description: "Most severe ISO 2631-1 comfort class (thesis Table 6.1) containing comfort.a_w: 0 not uncomfortable ... 5 extremely uncomfortable",
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: None,
+        access: Access::Integer { get: |m| m.comfort.monitor.comfort_classes().most_severe().map_or(0, |c| c as i32), set: None, min: Some(0), max: Some(5), start: None },
+        source: "",
+        depends_on: Some(&[]),
+    },
 ] spine [
     spine!(400, 0, "L5S1"),
     spine!(403, 1, "L4L5"),
@@ -373,6 +397,8 @@ impl FmuModel for HumanSeatVibration {
             cushion_thickness_m: 0.10,
             resources: resources.map(Path::to_path_buf),
             multibody: None,
+            comfort: LiveComfort::new(),
+            elapsed_s: 0.0,
             occupant_model: OCCUPANT_ANALYTICAL,
             seat_type: SEAT_STANDARD,
             parameters,
@@ -390,6 +416,8 @@ impl FmuModel for HumanSeatVibration {
         self.sync();
         self.occupant.state = Default::default();
         self.multibody = None;
+        self.comfort = LiveComfort::new();
+        self.elapsed_s = 0.0;
         if self.occupant_model == OCCUPANT_MULTIBODY {
             let seat = self.seat_data().map_err(ModelError::Error)?;
             let mut sim = SeatedVibration::new(&seat, &self.config).map_err(|e| ModelError::Error(format!("settling the occupant into the {}: {e}", seat.name)))?;
@@ -408,10 +436,15 @@ impl FmuModel for HumanSeatVibration {
 
     fn step(&mut self, h: f64, rates: &InputRates) -> Result<(), ModelError> {
         let input = self.floor_input();
+        let start = self.elapsed_s;
+        self.elapsed_s += h;
         if let Some(sim) = self.multibody.as_mut() {
             let rate = FloorInput { acc: Vec2::new(rates.rate(VR_FLOOR_ACC_X), rates.rate(VR_FLOOR_ACC_Z)), pitch_acc: rates.rate(VR_FLOOR_PITCH_ACC) };
-            return sim.step(h, input, rate).map_err(ModelError::Discard);
+            sim.step(h, input, rate).map_err(ModelError::Discard)?;
+            self.comfort.sample(start, sim.pelvis_acc_z_at_step_start, input.acc.y);
+            return Ok(());
         }
+        self.comfort.sample(start, self.occupant.pelvis_acceleration(), self.floor_acc_z);
         self.occupant.step(h, self.floor_acc_z, rates.rate(VR_FLOOR_ACC_Z));
         let s = self.occupant.state;
         if !(s.z_m.is_finite() && s.z_dot_m_per_s.is_finite()) {
@@ -427,28 +460,35 @@ impl FmuModel for HumanSeatVibration {
     }
 
     fn save_state(&self, out: &mut Vec<f64>) {
-        out.extend([self.occupant.state.z_m, self.occupant.state.z_dot_m_per_s]);
+        out.extend([self.occupant.state.z_m, self.occupant.state.z_dot_m_per_s, self.elapsed_s]);
+        self.comfort.save_state(out);
         if let Some(sim) = self.multibody() {
             sim.save_state(out);
         }
     }
 
+    /// Checks everything before it changes anything, so a bad state leaves the
+    /// instance as it was.
     fn load_state(&mut self, input: &mut std::slice::Iter<f64>) -> Result<(), String> {
-        let (Some(z), Some(z_dot)) = (input.next(), input.next()) else {
-            return Err("HumanSeatVibration state must start with the 2 analytical values".into());
+        let (Some(&z), Some(&z_dot), Some(&elapsed)) = (input.next(), input.next(), input.next()) else {
+            return Err("HumanSeatVibration state must start with the 2 analytical values and the time".into());
         };
+        if !(z.is_finite() && z_dot.is_finite() && elapsed.is_finite() && elapsed >= 0.0) {
+            return Err(format!("HumanSeatVibration state holds invalid values ({z}, {z_dot}, t = {elapsed})"));
+        }
+        let mut comfort = self.comfort.clone();
+        comfort.load_state(input)?;
         let rest = input.as_slice();
         match self.multibody.as_mut() {
             Some(sim) => sim.load_state(rest)?,
             None if rest.is_empty() => {}
             None => return Err(format!("the state holds {} multibody values but this instance has no settled multibody occupant (initialize it with the same parameters first)", rest.len())),
         }
-        if !(z.is_finite() && z_dot.is_finite()) {
-            return Err(format!("HumanSeatVibration state holds non-finite values ({z}, {z_dot})"));
-        }
         self.sync();
-        self.occupant.state.z_m = *z;
-        self.occupant.state.z_dot_m_per_s = *z_dot;
+        self.occupant.state.z_m = z;
+        self.occupant.state.z_dot_m_per_s = z_dot;
+        self.comfort = comfort;
+        self.elapsed_s = elapsed;
         Ok(())
     }
 }

@@ -428,7 +428,7 @@ impl System {
 
     /// Acceleration, in floor axes, of a point fixed to the floor at `r` plus the
     /// Coriolis term of a relative velocity `v`.
-    fn frame_acceleration(&self, input: &FloorInput, pitch_rate: f64, r: Vec2, v: Vec2) -> Vec2 {
+    pub fn frame_acceleration(&self, input: &FloorInput, pitch_rate: f64, r: Vec2, v: Vec2) -> Vec2 {
         input.acc + cross_y(input.pitch_acc, r) - pitch_rate * pitch_rate * r + 2.0 * cross_y(pitch_rate, v)
     }
 
@@ -600,6 +600,11 @@ impl Integrator {
     pub fn new(system: &System) -> Integrator {
         let n = system.n_state();
         Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads() }
+    }
+
+    /// `dy/dt` at the state the last step started from.
+    pub fn first_stage(&self) -> &[f64] {
+        &self.k[0]
     }
 
     /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`. The

@@ -23,6 +23,9 @@ pub struct SeatedVibration {
     loads: Loads,
     /// The settled state.
     settled: Vec<f64>,
+    /// Vertical pelvis acceleration at the start of the last step, found by
+    /// its first stage at no extra cost (for comfort metrics per internal step).
+    pub pelvis_acc_z_at_step_start: f64,
     /// Largest static residual force after settling (N).
     pub settling_residual_n: f64,
 }
@@ -46,7 +49,7 @@ impl SeatedVibration {
         let system = &occupant.system;
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
-        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, settling_residual_n };
+        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, pelvis_acc_z_at_step_start: 0.0, settling_residual_n };
         sim.update_outputs();
         Ok(sim)
     }
@@ -100,12 +103,26 @@ impl SeatedVibration {
     pub fn step(&mut self, h: f64, input: FloorInput, rate: FloorInput) -> Result<(), String> {
         let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
         let system = &self.occupant.system;
+        let pelvis = self.occupant.pelvis;
+        let pelvis_state: [f64; 4] = system.dof_of(pelvis).map(|i| [self.y[i], self.y[i + 1], self.y[system.n_dof() + i], self.y[system.n_dof() + i + 1]]).unwrap_or_default();
+        let pitch_rate = self.y[2 * system.n_dof() + 1];
         self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory);
+        self.pelvis_acc_z_at_step_start = self.pelvis_acc_z_from(pelvis_state, pitch_rate, &input);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
         self.input = at(h);
         Ok(())
+    }
+
+    /// The pelvis's vertical acceleration from its state before the step and the
+    /// first stage of the step.
+    fn pelvis_acc_z_from(&self, [x, z, vx, vz]: [f64; 4], pitch_rate: f64, input: &FloorInput) -> f64 {
+        let system = &self.occupant.system;
+        let (nv, i) = (system.n_dof(), system.dof_of(self.occupant.pelvis).expect("the pelvis is free"));
+        let k1 = self.integrator.first_stage();
+        let frame = system.frame_acceleration(input, pitch_rate, Vec2::new(x, z), Vec2::new(vx, vz));
+        (Vec2::new(k1[nv + i], k1[nv + i + 1]) + frame).y
     }
 
     /// Evaluate the loads and accelerations the output functions report; call

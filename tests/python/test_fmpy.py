@@ -151,3 +151,23 @@ def test_out_of_range_value_is_refused_and_logged(vibration_fmu):
     fmu.doStep(0.0, 1e-3)
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_live_comfort_outputs_follow_iso_2631_for_a_sine(vibration_fmu, thesis):
+    """A 5 Hz floor sine through the rigid-seat analytical occupant: the pelvis
+    moves with |H| of thesis 3.5; Wk(5 Hz) = 1.039 (ISO 2631-1 Table 4)."""
+    f_hz, duration = 5.0, 30.0
+    t = np.arange(0.0, duration + 1e-9, 1e-3)
+    signal = input_table("floor.acc_z", t, np.sin(2 * np.pi * f_hz * t))
+    names = ["comfort.a_w", "comfort.vdv", "comfort.seat_ratio", "comfort.class", "comfort.mtvv"]
+    result = simulate_fmu(vibration_fmu, start_values={"seat.type": SEATS["rigid"]}, input=signal, output=names,
+                          stop_time=duration, output_interval=1e-3)
+    h = thesis_transmissibility(thesis["analytical_models_ch3"]["parameters"], "rigid", f_hz)
+    wk = 1.039
+    final = {name: result[name][-1] for name in names}
+    assert final["comfort.a_w"] == pytest.approx(h * wk / np.sqrt(2), rel=0.03)
+    assert final["comfort.vdv"] == pytest.approx(h * wk * (3 * duration / 8) ** 0.25, rel=0.03)
+    assert final["comfort.seat_ratio"] == pytest.approx(h, rel=0.03)
+    assert final["comfort.mtvv"] >= final["comfort.a_w"]
+    assert final["comfort.class"] == 1  # 0.315-0.63 m/s2: a little uncomfortable (thesis Table 6.1)
+    assert np.all(np.diff(result["comfort.vdv"]) >= -1e-12), "VDV never decreases"
