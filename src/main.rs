@@ -17,6 +17,7 @@ const USAGE: &str = "usage: seatcomfort <command>
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
+  sensitivity                 export, then thesis Table 6.2 (seat and suspension variants) through the FMU, next to the thesis
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
                               the 60 s reference sweep through the multibody occupant";
 
@@ -124,6 +125,26 @@ fn shaker(out: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Thesis Table 6.2 through the FMU: every variant's comfort next to the thesis's.
+fn sensitivity() -> Result<(), String> {
+    export(&repository().join("fmu"))?;
+    let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
+    println!("Thesis Table 6.2: standard car seat, multibody occupant, reference sweep; comfort of the pelvis acceleration (thesis 6.2)");
+    println!("{:>16} | {:>6} {:>6} {:>6} {:>6} | {:>6} {:>6} {:>6} {:>6} | a_w % of ref: ours thesis | SEAT% % of ref: ours thesis",
+        "variant", "a_w", "VDV", "SEAT%", "ratio", "a_w", "VDV", "SEAT%", "ratio");
+    let mut reference = None;
+    for variant in &validation::TABLE_6_2 {
+        let ours = validation::comfort_of_variant(&fmu, variant)?;
+        let base = *reference.get_or_insert(ours);
+        let (thesis, thesis_base) = (variant.thesis, validation::TABLE_6_2[0].thesis);
+        let percent = |x: f64, r: f64| 100.0 * x / r;
+        println!("{:>16} | {:>6.2} {:>6.2} {:>6.0} {:>6.2} | {:>6.1} {:>6.1} {:>6.0} {:>6.2} | {:>9.0} {:>6.0} | {:>12.0} {:>6.0}",
+            variant.name, ours[0], ours[1], ours[2], ours[3], thesis[0], thesis[1], thesis[2], thesis[3],
+            percent(ours[0], base[0]), percent(thesis[0], thesis_base[0]), percent(ours[2], base[2]), percent(thesis[2], thesis_base[2]));
+    }
+    Ok(())
+}
+
 /// Create `path` and fill it with `content`.
 fn write(path: &Path, content: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>) -> Result<(), String> {
     let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?);
@@ -183,6 +204,7 @@ fn main() -> ExitCode {
         }
         Some("model-description") => model_description(args.iter().any(|a| a == "--write")),
         Some("demo") => demo(),
+        Some("sensitivity") => sensitivity(),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
         Some("bench") => match option(&args, "--steps").map_or(Ok(200_000), str::parse) {
             Ok(steps) => bench(steps),

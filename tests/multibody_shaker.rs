@@ -52,3 +52,41 @@ fn seat_targets_are_the_thesis_targets() {
     assert_eq!(numbers(&json, "freq")[..6], madymo[..]);
     assert_eq!(numbers(&json, "two_75kg_volunteers")[0], SEATS[0].volunteer_peak_hz[0]);
 }
+
+/// Thesis Table 6.2 through the FMU: every variant whose thesis change of a_w or
+/// SEAT% is at least 10 % changes ours the same way; the reference a_w lies in
+/// 1.75-3.25 m/s²; softer cushion and softer suspension lower a_w.
+#[test]
+fn table_6_2_trends_follow_the_thesis() {
+    use seatcomfort::analysis::validation::{comfort_of_variant, TABLE_6_2};
+    let fmu = common::vibration_fmu();
+    let ours: Vec<[f64; 4]> = TABLE_6_2.iter().map(|v| comfort_of_variant(&fmu, v).expect(v.name)).collect();
+    let (reference, thesis_reference) = (ours[0], TABLE_6_2[0].thesis);
+    assert!((1.75..=3.25).contains(&reference[0]), "reference a_w {}", reference[0]);
+    for (variant, result) in TABLE_6_2.iter().zip(&ours).skip(1) {
+        for (metric, k) in [("a_w", 0), ("SEAT%", 2)] {
+            let thesis_change = variant.thesis[k] / thesis_reference[k] - 1.0;
+            let our_change = result[k] / reference[k] - 1.0;
+            println!("{:>16} {metric:>6}: ours {:+6.1} %, thesis {:+6.1} %", variant.name, 100.0 * our_change, 100.0 * thesis_change);
+            if thesis_change.abs() >= 0.10 {
+                assert_eq!(our_change.signum(), thesis_change.signum(), "{} {metric}: ours {our_change:+.3}, thesis {thesis_change:+.3}", variant.name);
+            }
+        }
+    }
+    for name in ["Stiffness2x-", "Suspensionk10-", "Suspensionk100-"] {
+        let k = TABLE_6_2.iter().position(|v| v.name == name).unwrap();
+        assert!(ours[k][0] < reference[0], "{name} a_w {} not below the reference {}", ours[k][0], reference[0]);
+    }
+}
+
+#[test]
+fn table_6_2_numbers_are_the_thesis_targets() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/thesis-targets.json");
+    let json = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let table = &json[json.find("\"table_6_2\"").expect("table_6_2")..];
+    for variant in &seatcomfort::analysis::validation::TABLE_6_2 {
+        let entry = &table[table.find(&format!("\"{}\"", variant.name)).unwrap_or_else(|| panic!("{}", variant.name))..];
+        let values = [numbers(entry, "a_w_rms")[0], numbers(entry, "VDV")[0], numbers(entry, "SEAT_pct")[0], numbers(entry, "ratio")[0]];
+        assert_eq!(values, variant.thesis, "{}", variant.name);
+    }
+}

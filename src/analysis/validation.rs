@@ -197,3 +197,45 @@ pub fn checks(rigid: &ShakerResult, car: &ShakerResult) -> Vec<Check> {
         check("standard", "L3-L4 peak shear within a factor 2 of 147 N (posterior)", cs, cs_ok),
     ]
 }
+
+/// A variant of the thesis's vibration sensitivity study (§6.2, Table 6.2):
+/// FMU parameters on top of the reference (standard car seat, rigid
+/// suspension, multibody occupant) and the thesis's a_w,rms (m/s²), VDV
+/// (m/s^1.75), SEAT% and VDV/(a_w T^¼).
+pub struct Variant {
+    pub name: &'static str,
+    pub parameters: &'static [(&'static str, f64)],
+    pub thesis: [f64; 4],
+}
+
+/// Suspension damping variants keep the 1e4 N/m spring (the thesis does not
+/// say which spring they were added to).
+pub const TABLE_6_2: [Variant; 11] = [
+    Variant { name: "Reference", parameters: &[], thesis: [2.5, 11.3, 104.0, 1.78] },
+    Variant { name: "Stiffness2x-", parameters: &[("seat.cushion.stiffness_factor", 0.5), ("seat.backrest.stiffness_factor", 0.5)], thesis: [1.8, 8.8, 64.0, 1.99] },
+    Variant { name: "Stiffness2x+", parameters: &[("seat.cushion.stiffness_factor", 2.0), ("seat.backrest.stiffness_factor", 2.0)], thesis: [2.6, 10.8, 137.0, 1.62] },
+    Variant { name: "Damping1500", parameters: &[("seat.cushion.damping_added", 1500.0)], thesis: [2.5, 10.8, 108.0, 1.71] },
+    Variant { name: "Damping3000", parameters: &[("seat.cushion.damping_added", 3000.0)], thesis: [2.5, 11.1, 107.0, 1.75] },
+    Variant { name: "Damping6000", parameters: &[("seat.cushion.damping_added", 6000.0)], thesis: [2.3, 9.8, 100.0, 1.68] },
+    Variant { name: "Suspensionk10-", parameters: &[("seat.suspension", 2.0), ("seat.suspension.stiffness", 1.0e4), ("seat.suspension.damping", 0.0)], thesis: [1.2, 7.1, 45.0, 2.34] },
+    Variant { name: "Suspensionk100-", parameters: &[("seat.suspension", 2.0), ("seat.suspension.stiffness", 1.0e3), ("seat.suspension.damping", 0.0)], thesis: [1.0, 6.6, 71.0, 2.67] },
+    Variant { name: "Suspensiond1375", parameters: &[("seat.suspension", 2.0), ("seat.suspension.stiffness", 1.0e4), ("seat.suspension.damping", 1375.0)], thesis: [2.1, 9.4, 96.0, 1.77] },
+    Variant { name: "Suspensiond2750", parameters: &[("seat.suspension", 2.0), ("seat.suspension.stiffness", 1.0e4), ("seat.suspension.damping", 2750.0)], thesis: [2.0, 8.6, 104.0, 1.70] },
+    Variant { name: "Suspensiond5500", parameters: &[("seat.suspension", 2.0), ("seat.suspension.stiffness", 1.0e4), ("seat.suspension.damping", 5500.0)], thesis: [2.0, 8.3, 107.0, 1.64] },
+];
+
+/// One variant through the FMU under the reference sweep: the FMU's own live
+/// comfort outputs at the end, `[a_w, VDV, SEAT%, VDV/(a_w T^¼)]`.
+pub fn comfort_of_variant(fmu: &Fmu, variant: &Variant) -> Result<[f64; 4], String> {
+    let instance = fmu.instantiate("sensitivity")?;
+    let mut parameters = vec![("occupant.model", 2.0), ("seat.type", 2.0)];
+    parameters.extend_from_slice(variant.parameters);
+    instance.initialize(0.0, &parameters)?;
+    let sweep = Sweep::thesis();
+    let signal = |t| sweep.acceleration(t);
+    let names = ["comfort.a_w", "comfort.vdv", "comfort.seat_ratio"];
+    let record = ShakerTest::new(&signal, sweep.duration_s, &names).run(&instance)?;
+    let last = |name| record.column(name).map(|c| c[c.len() - 1]);
+    let (a_w, vdv, seat) = (last(names[0])?, last(names[1])?, last(names[2])?);
+    Ok([a_w, vdv, 100.0 * seat, vdv / (a_w * sweep.duration_s.powf(0.25))])
+}
