@@ -12,6 +12,7 @@
 
 pub mod element;
 pub mod material;
+pub mod mesh;
 pub mod tensor;
 #[cfg(test)]
 mod test_util;

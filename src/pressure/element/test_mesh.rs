@@ -2,6 +2,7 @@
 
 use super::{ElementError, TET10_EDGES};
 use crate::pressure::material::Material;
+use crate::pressure::mesh::kuhn_tets;
 use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector3};
 use std::collections::HashMap;
 
@@ -25,33 +26,6 @@ impl<const N: usize> Mesh<N> {
     }
 }
 
-/// Corner half-grid coordinates (step 2) of the six Kuhn tetrahedra of the
-/// cube cell at `(i, j, k)`, positively oriented.
-fn kuhn_tets(i: usize, j: usize, k: usize) -> Vec<[[usize; 3]; 4]> {
-    const PERMS: [[usize; 3]; 6] = [
-        [0, 1, 2],
-        [0, 2, 1],
-        [1, 0, 2],
-        [1, 2, 0],
-        [2, 0, 1],
-        [2, 1, 0],
-    ];
-    PERMS
-        .iter()
-        .map(|p| {
-            let mut v = [[2 * i, 2 * j, 2 * k]; 4];
-            for step in 0..3 {
-                v[step + 1] = v[step];
-                v[step + 1][p[step]] += 2;
-            }
-            if (p[0] + 1) % 3 != p[1] {
-                v.swap(1, 2); // odd permutation: restore positive volume
-            }
-            v
-        })
-        .collect()
-}
-
 /// Cube `[0, size]³` of `n³` cells, each split into six Kuhn TET10s
 /// (straight edges, mid-edge nodes at edge midpoints).
 pub fn cube_tet10(n: usize, size: f64) -> Mesh<10> {
@@ -66,7 +40,7 @@ pub fn cube_tet10(n: usize, size: f64) -> Mesh<10> {
     };
     let mut elements = Vec::new();
     for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
-        for c in kuhn_tets(i, j, k) {
+        for c in kuhn_tets([2 * i, 2 * j, 2 * k], 2) {
             let mut conn = [0; 10];
             for a in 0..4 {
                 conn[a] = node(c[a]);

@@ -1,0 +1,154 @@
+//! Tetrahedral meshes: nodes, TET4 or TET10 connectivity (CalculiX C3D4 /
+//! C3D10 node order), one region id per element (→ a material section),
+//! named node sets and named boundary-face sets.
+//!
+//! * [`structured_box`] — deterministic box mesher (cushion block, tests);
+//! * [`read_msh`] — Gmsh MSH 4.1 ASCII importer (buttocks geometry);
+//! * [`quality`] — dihedral-angle and radius-ratio report.
+
+mod gmsh;
+pub mod quality;
+mod structured;
+
+pub use gmsh::{read_msh, MshError};
+pub(crate) use structured::kuhn_tets;
+pub use structured::structured_box;
+
+use super::element::TET10_EDGES;
+use nalgebra::Vector3;
+use std::collections::BTreeMap;
+
+/// Element type of a mesh (one type per mesh).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElementKind {
+    /// Linear 4-node tetrahedron.
+    Tet4,
+    /// Quadratic 10-node tetrahedron.
+    Tet10,
+}
+
+impl ElementKind {
+    /// Nodes per element.
+    pub fn nodes_per_element(self) -> usize {
+        match self {
+            ElementKind::Tet4 => 4,
+            ElementKind::Tet10 => 10,
+        }
+    }
+}
+
+/// Corners of the four faces of a tetrahedron, ordered so that
+/// `(x1 − x0) × (x2 − x0)` is the outward normal of a positive element.
+pub const TET_FACES: [[usize; 3]; 4] = [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]];
+
+/// A boundary face: local face [`TET_FACES`]`[local]` of element `element`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Face {
+    pub element: usize,
+    pub local: usize,
+}
+
+/// A tetrahedral mesh (SI units: coordinates in m).
+#[derive(Clone, Debug)]
+pub struct Mesh {
+    pub kind: ElementKind,
+    pub nodes: Vec<Vector3<f64>>,
+    /// Element connectivity, `kind.nodes_per_element()` entries per element.
+    connectivity: Vec<usize>,
+    /// Region (material section) of every element, indexing `region_names`.
+    pub regions: Vec<usize>,
+    pub region_names: Vec<String>,
+    pub node_sets: BTreeMap<String, Vec<usize>>,
+    pub face_sets: BTreeMap<String, Vec<Face>>,
+}
+
+impl Mesh {
+    /// Mesh of one region named `region` without sets.
+    ///
+    /// # Panics
+    /// If the connectivity length is not a multiple of the element size or
+    /// refers to a missing node.
+    pub fn new(
+        kind: ElementKind,
+        nodes: Vec<Vector3<f64>>,
+        connectivity: Vec<usize>,
+        region: &str,
+    ) -> Self {
+        assert_eq!(connectivity.len() % kind.nodes_per_element(), 0);
+        assert!(connectivity.iter().all(|&n| n < nodes.len()));
+        let elements = connectivity.len() / kind.nodes_per_element();
+        Self {
+            kind,
+            nodes,
+            connectivity,
+            regions: vec![0; elements],
+            region_names: vec![region.to_owned()],
+            node_sets: BTreeMap::new(),
+            face_sets: BTreeMap::new(),
+        }
+    }
+
+    pub fn element_count(&self) -> usize {
+        self.regions.len()
+    }
+
+    /// Node ids of element `e`.
+    pub fn element(&self, e: usize) -> &[usize] {
+        let n = self.kind.nodes_per_element();
+        &self.connectivity[n * e..n * (e + 1)]
+    }
+
+    /// Node ids of a face: 3 corners, then for TET10 the mid-edge nodes of
+    /// edges (0,1), (1,2), (2,0) of the face.
+    pub fn face_nodes(&self, face: Face) -> Vec<usize> {
+        let conn = self.element(face.element);
+        let c = TET_FACES[face.local];
+        let mut out: Vec<usize> = c.iter().map(|&k| conn[k]).collect();
+        if self.kind == ElementKind::Tet10 {
+            for (p, q) in [(c[0], c[1]), (c[1], c[2]), (c[2], c[0])] {
+                out.push(conn[4 + tet10_edge_index(p, q)]);
+            }
+        }
+        out
+    }
+
+    /// Outward-oriented linear triangles covering the faces: a TET10 face is
+    /// split at its mid-edge nodes into four, so that every face node carries
+    /// a share of the surface (a quadratic face's consistent corner weight
+    /// `∫N dA` is zero, which would leave corner nodes out of contact).
+    pub fn surface_triangles(&self, faces: &[Face]) -> Vec<[usize; 3]> {
+        faces
+            .iter()
+            .flat_map(|&f| {
+                let n = self.face_nodes(f);
+                match self.kind {
+                    ElementKind::Tet4 => vec![[n[0], n[1], n[2]]],
+                    ElementKind::Tet10 => vec![
+                        [n[0], n[3], n[5]],
+                        [n[3], n[1], n[4]],
+                        [n[5], n[4], n[2]],
+                        [n[3], n[4], n[5]],
+                    ],
+                }
+            })
+            .collect()
+    }
+
+    /// Reference volume of element `e` from its corners (straight edges) (m³).
+    pub fn corner_volume(&self, e: usize) -> f64 {
+        let c = self.element(e);
+        let x = |k: usize| self.nodes[c[k]];
+        (x(1) - x(0)).cross(&(x(2) - x(0))).dot(&(x(3) - x(0))) / 6.0
+    }
+}
+
+/// Index `e` of the TET10 mid-edge node `4 + e` between corners `p` and `q`.
+fn tet10_edge_index(p: usize, q: usize) -> usize {
+    TET10_EDGES
+        .iter()
+        .position(|&(a, b)| (a, b) == (p, q) || (a, b) == (q, p))
+        .expect("every corner pair of a tetrahedron is an edge")
+}
+
+#[cfg(test)]
+mod tests;
