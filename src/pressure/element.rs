@@ -112,6 +112,32 @@ pub fn tet10_cauchy_stress(
     cauchy_stresses::<Tet10, 10, 4>(x0, u, mat)
 }
 
+/// Consistent nodal volumes `∫ N_a dV0` (m³) of a TET4 element: a uniform
+/// body force density `b` (N/m³) gives nodal forces `b ∫ N_a dV0`.
+pub fn tet4_nodal_volumes(x0: &[Vector3<f64>; 4]) -> Result<[f64; 4], ElementError> {
+    nodal_volumes::<Tet4, 4>(x0)
+}
+
+/// Consistent nodal volumes `∫ N_a dV0` (m³) of a TET10 element (negative
+/// at the corners of a straight-edged element: `−V/20`, mid-edge `V/5`).
+pub fn tet10_nodal_volumes(x0: &[Vector3<f64>; 10]) -> Result<[f64; 10], ElementError> {
+    nodal_volumes::<Tet10, 10>(x0)
+}
+
+fn nodal_volumes<S: Shape<N>, const N: usize>(
+    x0: &[Vector3<f64>; N],
+) -> Result<[f64; N], ElementError> {
+    let zero = [Vector3::zeros(); N];
+    let mut out = [0.0; N];
+    for (gp, point) in S::RULE.iter().enumerate() {
+        let dv = point_kinematics::<S, N>(x0, &zero, gp)?.dv;
+        for (o, n) in out.iter_mut().zip(S::values(&point.xi)) {
+            *o += n * dv;
+        }
+    }
+    Ok(out)
+}
+
 /// Kinematics at one Gauss point.
 struct PointKinematics<const N: usize> {
     /// Reference gradients `∇_X N_a`.

@@ -15,6 +15,8 @@ pub struct GaussPoint {
 pub trait Shape<const N: usize> {
     /// Integration rule.
     const RULE: &'static [GaussPoint];
+    /// `N_a` of every node at natural point `xi`.
+    fn values(xi: &[f64; 3]) -> [f64; N];
     /// `∂N_a/∂(r, s, t)` of every node at natural point `xi`.
     fn natural_gradients(xi: &[f64; 3]) -> [Vector3<f64>; N];
 }
@@ -43,6 +45,10 @@ impl Shape<4> for Tet4 {
         xi: [0.25, 0.25, 0.25],
         weight: 1.0 / 6.0,
     }];
+
+    fn values(xi: &[f64; 3]) -> [f64; 4] {
+        volume_coordinates(xi)
+    }
 
     fn natural_gradients(_xi: &[f64; 3]) -> [Vector3<f64>; 4] {
         [grad_l(0), grad_l(1), grad_l(2), grad_l(3)]
@@ -81,6 +87,18 @@ impl Shape<10> for Tet10 {
     ];
 
     /// Corners `N = L(2L − 1)`, mid-edge `N = 4 L_p L_q`.
+    fn values(xi: &[f64; 3]) -> [f64; 10] {
+        let l = volume_coordinates(xi);
+        let mut n = [0.0; 10];
+        for k in 0..4 {
+            n[k] = l[k] * (2.0 * l[k] - 1.0);
+        }
+        for (e, &(p, q)) in TET10_EDGES.iter().enumerate() {
+            n[4 + e] = 4.0 * l[p] * l[q];
+        }
+        n
+    }
+
     fn natural_gradients(xi: &[f64; 3]) -> [Vector3<f64>; 10] {
         let l = volume_coordinates(xi);
         let mut g = [Vector3::zeros(); 10];
@@ -98,6 +116,43 @@ impl Shape<10> for Tet10 {
 mod tests {
     use super::*;
 
+    /// Shape-function values are Kronecker deltas at the nodes and their
+    /// central differences reproduce the analytic gradients.
+    #[test]
+    fn values_interpolate_nodes_and_match_gradients() {
+        let corners = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let mut nodes = corners.to_vec();
+        nodes.extend(
+            TET10_EDGES
+                .iter()
+                .map(|&(p, q)| [0, 1, 2].map(|d| 0.5 * (corners[p][d] + corners[q][d]))),
+        );
+        for (a, xi) in nodes.iter().enumerate() {
+            let n = Tet10::values(xi);
+            assert!(n
+                .iter()
+                .enumerate()
+                .all(|(b, &v)| (v - f64::from(a == b)).abs() < 1e-15));
+        }
+        let xi = [0.15, 0.3, 0.2];
+        let h = 1e-6;
+        let g = Tet10::natural_gradients(&xi);
+        for d in 0..3 {
+            let (mut plus, mut minus) = (xi, xi);
+            plus[d] += h;
+            minus[d] -= h;
+            let (np, nm) = (Tet10::values(&plus), Tet10::values(&minus));
+            for a in 0..10 {
+                assert!(((np[a] - nm[a]) / (2.0 * h) - g[a][d]).abs() < 1e-9);
+            }
+        }
+    }
+
     /// Shape functions sum to one, so their gradients sum to zero; the rules
     /// integrate the reference volume 1/6.
     #[test]
@@ -112,6 +167,9 @@ mod tests {
             .iter()
             .fold(Vector3::zeros(), |a, g| a + g);
         assert!(sum4.norm() < 1e-14);
+        for p in Tet10::RULE {
+            assert!((Tet10::values(&p.xi).iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        }
         for rule in [Tet4::RULE, Tet10::RULE] {
             assert!((rule.iter().map(|p| p.weight).sum::<f64>() - 1.0 / 6.0).abs() < 1e-15);
         }

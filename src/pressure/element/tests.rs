@@ -490,3 +490,34 @@ fn rotated_reference_gives_rotated_stiffness() {
     assert!((fq - big_q * f).norm() < 1e-10 * f.norm());
     assert!((kq - big_q * k * big_q.transpose()).norm() < 1e-10 * k.norm());
 }
+
+/// Nodal volumes sum to the element volume; a straight-edged TET10 has the
+/// closed-form split `−V/20` (corners) and `V/5` (mid-edge nodes).
+#[test]
+fn nodal_volumes_split_the_element_volume() {
+    let mut x10 = [Vector3::zeros(); 10];
+    let corners = [
+        Vector3::new(0.01, 0.0, 0.0),
+        Vector3::new(0.05, 0.01, 0.0),
+        Vector3::new(0.0, 0.04, 0.01),
+        Vector3::new(0.02, 0.01, 0.03),
+    ];
+    x10[..4].copy_from_slice(&corners);
+    for (e, &(p, q)) in TET10_EDGES.iter().enumerate() {
+        x10[4 + e] = (corners[p] + corners[q]) * 0.5;
+    }
+    let volume = (corners[1] - corners[0])
+        .cross(&(corners[2] - corners[0]))
+        .dot(&(corners[3] - corners[0]))
+        / 6.0;
+    let v10 = tet10_nodal_volumes(&x10).unwrap();
+    for (a, v) in v10.iter().enumerate() {
+        let expected = if a < 4 { -volume / 20.0 } else { volume / 5.0 };
+        assert!(
+            (v - expected).abs() < 1e-15 * volume.abs().max(1.0),
+            "node {a}: {v} vs {expected}"
+        );
+    }
+    let v4 = tet4_nodal_volumes(&corners).unwrap();
+    assert!(v4.iter().all(|v| (v - volume / 4.0).abs() < 1e-18));
+}
