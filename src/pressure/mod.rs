@@ -10,6 +10,7 @@
 //! engineering shear strain (see [`tensor`]); element DOFs node-major
 //! `[u1x, u1y, u1z, u2x, …]`.
 
+pub mod assembly;
 pub mod element;
 pub mod material;
 pub mod mesh;

@@ -1,0 +1,245 @@
+//! Global assembly of a solid model: internal force and sparse tangent over
+//! all elements with per-region material sections, consistent gravity and
+//! nodal loads, and Dirichlet constraints by row/column elimination.
+//!
+//! The residual at load factor `λ` is `r(u) = f_int(u) − λ f_ext`; a contact
+//! interface adds its own force and tangent on top (see `super::contact`).
+
+mod sparse;
+#[cfg(test)]
+mod tests;
+
+pub use sparse::SparseMatrix;
+
+use super::element::{
+    tet10_internal_force_and_stiffness, tet10_nodal_volumes, tet4_internal_force_and_stiffness,
+    tet4_nodal_volumes, ElementError,
+};
+use super::material::Material;
+use super::mesh::{ElementKind, Mesh};
+use nalgebra::{SMatrix, SVector, Vector3};
+use std::fmt;
+
+/// Material and mass density of one mesh region.
+pub struct Section {
+    pub material: Box<dyn Material>,
+    /// Reference mass density `ρ0` (kg/m³), used for gravity.
+    pub density: f64,
+}
+
+/// An element that could not be evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AssemblyError {
+    pub element: usize,
+    pub error: ElementError,
+}
+
+impl fmt::Display for AssemblyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "element {}: {}", self.element, self.error)
+    }
+}
+
+impl std::error::Error for AssemblyError {}
+
+/// A mesh with sections, loads and prescribed displacements, all loads and
+/// prescribed values proportional to the load factor `λ ∈ [0, 1]`.
+pub struct Model {
+    pub mesh: Mesh,
+    /// One section per mesh region.
+    pub sections: Vec<Section>,
+    /// Gravitational acceleration (m/s²) at `λ = 1`.
+    pub gravity: Vector3<f64>,
+    /// `(dof, force N)` at `λ = 1`; DOF `3 n + i` is component `i` of node `n`.
+    pub nodal_forces: Vec<(usize, f64)>,
+    /// `(dof, displacement m)` at `λ = 1`.
+    pub dirichlet: Vec<(usize, f64)>,
+}
+
+/// Kernel signature shared by TET4 and TET10.
+type Kernel<const N: usize, const D: usize> =
+    fn(
+        &[Vector3<f64>; N],
+        &[Vector3<f64>; N],
+        &dyn Material,
+    ) -> Result<(SVector<f64, D>, SMatrix<f64, D, D>), ElementError>;
+
+impl Model {
+    /// Model without loads or constraints.
+    ///
+    /// # Panics
+    /// If there are fewer sections than mesh regions.
+    pub fn new(mesh: Mesh, sections: Vec<Section>) -> Self {
+        assert!(
+            sections.len() >= mesh.region_names.len(),
+            "one section per region needed"
+        );
+        Self {
+            mesh,
+            sections,
+            gravity: Vector3::zeros(),
+            nodal_forces: Vec::new(),
+            dirichlet: Vec::new(),
+        }
+    }
+
+    pub fn dof_count(&self) -> usize {
+        3 * self.mesh.nodes.len()
+    }
+
+    /// Prescribes displacement component `component` of every node of the
+    /// node set `set` to `value` (m) at `λ = 1`.
+    ///
+    /// # Panics
+    /// If the set does not exist.
+    pub fn prescribe(&mut self, set: &str, component: usize, value: f64) {
+        let nodes = &self.mesh.node_sets[set];
+        self.dirichlet
+            .extend(nodes.iter().map(|&n| (3 * n + component, value)));
+    }
+
+    /// Sparsity pattern of the elements plus extra coupled node groups.
+    pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
+        let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
+        let extra = extra.iter().map(Vec::as_slice);
+        SparseMatrix::with_node_groups(self.mesh.nodes.len(), elements.chain(extra))
+    }
+
+    /// External force `f_ext` at `λ = 1` (N): consistent gravity
+    /// `ρ0 g ∫ N_a dV0` plus nodal forces.
+    pub fn external_force(&self) -> Result<Vec<f64>, AssemblyError> {
+        let mut f = vec![0.0; self.dof_count()];
+        for e in 0..self.mesh.element_count() {
+            let conn = self.mesh.element(e);
+            let x0: Vec<Vector3<f64>> = conn.iter().map(|&n| self.mesh.nodes[n]).collect();
+            let volumes = match self.mesh.kind {
+                ElementKind::Tet4 => {
+                    tet4_nodal_volumes(&x0[..].try_into().expect("4 nodes")).map(|v| v.to_vec())
+                }
+                ElementKind::Tet10 => {
+                    tet10_nodal_volumes(&x0[..].try_into().expect("10 nodes")).map(|v| v.to_vec())
+                }
+            }
+            .map_err(|error| AssemblyError { element: e, error })?;
+            let body = self.gravity * self.sections[self.mesh.regions[e]].density;
+            for (&n, v) in conn.iter().zip(volumes) {
+                for i in 0..3 {
+                    f[3 * n + i] += body[i] * v;
+                }
+            }
+        }
+        for &(dof, value) in &self.nodal_forces {
+            f[dof] += value;
+        }
+        Ok(f)
+    }
+
+    /// Internal force `f_int(u)` into `force` and, if given, the tangent
+    /// `∂f_int/∂u` into `tangent` (overwritten; pattern from [`Self::sparsity`]).
+    pub fn internal_force(
+        &self,
+        u: &[f64],
+        force: &mut [f64],
+        tangent: Option<&mut SparseMatrix>,
+    ) -> Result<(), AssemblyError> {
+        force.fill(0.0);
+        let tangent = tangent.map(|k| {
+            k.fill_zero();
+            k
+        });
+        match self.mesh.kind {
+            ElementKind::Tet4 => self.assemble_elements::<4, 12>(
+                tet4_internal_force_and_stiffness,
+                u,
+                force,
+                tangent,
+            ),
+            ElementKind::Tet10 => self.assemble_elements::<10, 30>(
+                tet10_internal_force_and_stiffness,
+                u,
+                force,
+                tangent,
+            ),
+        }
+    }
+
+    fn assemble_elements<const N: usize, const D: usize>(
+        &self,
+        kernel: Kernel<N, D>,
+        u: &[f64],
+        force: &mut [f64],
+        mut tangent: Option<&mut SparseMatrix>,
+    ) -> Result<(), AssemblyError> {
+        for e in 0..self.mesh.element_count() {
+            let conn: &[usize; N] = self.mesh.element(e).try_into().expect("element size");
+            let x0 = conn.map(|n| self.mesh.nodes[n]);
+            let ue = conn.map(|n| Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]));
+            let material = self.sections[self.mesh.regions[e]].material.as_ref();
+            let (fe, ke) =
+                kernel(&x0, &ue, material).map_err(|error| AssemblyError { element: e, error })?;
+            for (a, &n) in conn.iter().enumerate() {
+                for i in 0..3 {
+                    force[3 * n + i] += fe[3 * a + i];
+                }
+            }
+            if let Some(k) = tangent.as_deref_mut() {
+                k.add_node_block(conn, |p, q| ke[(p, q)]);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Prescribed DOFs of a model: eliminated from the linear systems by zeroing
+/// their rows and columns (keeping the diagonal), which keeps a symmetric
+/// positive definite tangent so.
+pub struct Constraints {
+    fixed: Vec<bool>,
+    /// `(dof, value at λ = 1)`, last definition of a DOF wins.
+    values: Vec<(usize, f64)>,
+}
+
+impl Constraints {
+    pub fn new(ndof: usize, dirichlet: &[(usize, f64)]) -> Self {
+        let mut fixed = vec![false; ndof];
+        dirichlet.iter().for_each(|&(d, _)| fixed[d] = true);
+        Self {
+            fixed,
+            values: dirichlet.to_vec(),
+        }
+    }
+
+    pub fn is_fixed(&self, dof: usize) -> bool {
+        self.fixed[dof]
+    }
+
+    /// Writes the prescribed displacements at load factor `lambda` into `u`.
+    pub fn impose(&self, lambda: f64, u: &mut [f64]) {
+        for &(d, v) in &self.values {
+            u[d] = lambda * v;
+        }
+    }
+
+    /// Zeroes the fixed entries of a DOF vector.
+    pub fn zero_fixed(&self, r: &mut [f64]) {
+        for (v, &f) in r.iter_mut().zip(&self.fixed) {
+            if f {
+                *v = 0.0;
+            }
+        }
+    }
+
+    /// Zeroes fixed rows and columns of `k`; the diagonal keeps its value
+    /// (1 if not positive) so the matrix scale is unchanged.
+    pub fn eliminate(&self, k: &mut SparseMatrix) {
+        k.for_each_mut(|row, col, v| {
+            if row == col && self.fixed[row] {
+                if *v <= 0.0 {
+                    *v = 1.0;
+                }
+            } else if self.fixed[row] || self.fixed[col] {
+                *v = 0.0;
+            }
+        });
+    }
+}

@@ -1,0 +1,136 @@
+//! Sparse tangent matrix: a CSC pattern built once from node couplings
+//! (elements, contact pairs), values overwritten in place every Newton
+//! iteration, so the pattern and the symbolic factorization are reused.
+
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+
+/// Square matrix over `3 × nodes` DOFs (node-major), full (unsymmetric)
+/// storage of a structurally symmetric pattern; row indices sorted per column.
+#[derive(Clone, Debug)]
+pub struct SparseMatrix {
+    symbolic: SymbolicSparseColMat<usize>,
+    values: Vec<f64>,
+}
+
+impl SparseMatrix {
+    /// Pattern in which every pair of nodes of a group is coupled (all 3 × 3
+    /// DOF blocks), plus every node's own block.
+    pub fn with_node_groups<'a>(
+        nodes: usize,
+        groups: impl IntoIterator<Item = &'a [usize]>,
+    ) -> Self {
+        let mut neighbours: Vec<Vec<usize>> = (0..nodes).map(|n| vec![n]).collect();
+        for group in groups {
+            for &a in group {
+                neighbours[a].extend_from_slice(group);
+            }
+        }
+        let ndof = 3 * nodes;
+        let mut col_ptrs = Vec::with_capacity(ndof + 1);
+        let mut row_indices = Vec::new();
+        col_ptrs.push(0);
+        for list in &mut neighbours {
+            list.sort_unstable();
+            list.dedup();
+            for _component in 0..3 {
+                row_indices.extend(list.iter().flat_map(|&n| [3 * n, 3 * n + 1, 3 * n + 2]));
+                col_ptrs.push(row_indices.len());
+            }
+        }
+        let values = vec![0.0; row_indices.len()];
+        let symbolic = SymbolicSparseColMat::new_checked(ndof, ndof, col_ptrs, None, row_indices);
+        Self { symbolic, values }
+    }
+
+    /// Number of rows (= columns).
+    pub fn dim(&self) -> usize {
+        self.symbolic.nrows()
+    }
+
+    /// Stored entries.
+    pub fn nnz(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn fill_zero(&mut self) {
+        self.values.fill(0.0);
+    }
+
+    /// Storage index of entry `(row, col)`, if in the pattern.
+    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
+        let range = self.symbolic.col_range(col);
+        let rows = &self.symbolic.row_indices()[range.clone()];
+        rows.binary_search(&row).ok().map(|k| range.start + k)
+    }
+
+    /// Entry `(row, col)` (0 outside the pattern).
+    pub fn get(&self, row: usize, col: usize) -> f64 {
+        self.position(row, col).map_or(0.0, |p| self.values[p])
+    }
+
+    /// Adds the dense block `entry(p, q)` over the node-major DOFs of `nodes`
+    /// (`p`, `q` local DOF indices).
+    ///
+    /// # Panics
+    /// If a node pair is not coupled in the pattern.
+    pub fn add_node_block(&mut self, nodes: &[usize], entry: impl Fn(usize, usize) -> f64) {
+        for (b, &nb) in nodes.iter().enumerate() {
+            for j in 0..3 {
+                let col = 3 * nb + j;
+                for (a, &na) in nodes.iter().enumerate() {
+                    // The three DOFs of a node are consecutive rows.
+                    let first = self
+                        .position(3 * na, col)
+                        .expect("node pair outside the sparsity pattern");
+                    for i in 0..3 {
+                        self.values[first + i] += entry(3 * a + i, 3 * b + j);
+                    }
+                }
+            }
+        }
+    }
+
+    /// `y = A x`.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        for (col, &xc) in x.iter().enumerate() {
+            for p in self.symbolic.col_range(col) {
+                y[self.symbolic.row_indices()[p]] += self.values[p] * xc;
+            }
+        }
+    }
+
+    /// Applies `f(row, col, &mut value)` to every stored entry.
+    pub fn for_each_mut(&mut self, mut f: impl FnMut(usize, usize, &mut f64)) {
+        for col in 0..self.dim() {
+            for p in self.symbolic.col_range(col) {
+                f(self.symbolic.row_indices()[p], col, &mut self.values[p]);
+            }
+        }
+    }
+
+    /// Largest asymmetry `|A_ij − A_ji|` relative to the largest entry.
+    pub fn relative_asymmetry(&self) -> f64 {
+        let scale = self.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut worst = 0.0f64;
+        for col in 0..self.dim() {
+            for p in self.symbolic.col_range(col) {
+                let row = self.symbolic.row_indices()[p];
+                worst = worst.max((self.values[p] - self.get(col, row)).abs());
+            }
+        }
+        if scale > 0.0 {
+            worst / scale
+        } else {
+            0.0
+        }
+    }
+
+    pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
+        self.symbolic.as_ref()
+    }
+
+    pub fn as_faer(&self) -> SparseColMatRef<'_, usize, f64> {
+        SparseColMatRef::new(self.symbolic.as_ref(), self.values.as_slice())
+    }
+}
