@@ -220,6 +220,16 @@ impl Constraints {
         }
     }
 
+    /// Prescribed values at `lambda` minus `u` on the fixed DOFs, 0 elsewhere,
+    /// into `d`; `true` if some fixed DOF is not at its value.
+    pub fn remaining(&self, lambda: f64, u: &[f64], d: &mut [f64]) -> bool {
+        d.fill(0.0);
+        for &(dof, v) in &self.values {
+            d[dof] = lambda * v - u[dof];
+        }
+        d.iter().any(|&x| x != 0.0)
+    }
+
     /// Zeroes the fixed entries of a DOF vector.
     pub fn zero_fixed(&self, r: &mut [f64]) {
         for (v, &f) in r.iter_mut().zip(&self.fixed) {

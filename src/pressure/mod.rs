@@ -11,9 +11,11 @@
 //! `[u1x, u1y, u1z, u2x, …]`.
 
 pub mod assembly;
+pub mod contact;
 pub mod element;
 pub mod material;
 pub mod mesh;
+pub mod solver;
 pub mod tensor;
 #[cfg(test)]
 mod test_util;

@@ -1,0 +1,40 @@
+//! Contact interfaces: forces and tangents that the Newton solver adds to
+//! the element residual, with per-step history (friction) and augmented
+//! Lagrangian multiplier updates.
+
+use super::assembly::SparseMatrix;
+use nalgebra::Vector3;
+
+/// A contact interface as seen by the solver.
+///
+/// Forces follow the residual convention: the interface adds `∂Π_c/∂u`
+/// (the negative of the contact force on the bodies) to `force`.
+pub trait ContactInterface {
+    /// Node groups whose DOFs the interface couples (extra sparsity pattern).
+    fn couplings(&self) -> Vec<Vec<usize>>;
+
+    /// Adds the contact residual and, if given, its tangent at displacement
+    /// `u` and load factor `lambda`; `x0` are the reference node positions.
+    fn add_force_and_tangent(
+        &self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        force: &mut [f64],
+        tangent: Option<&mut SparseMatrix>,
+    );
+
+    /// Whether the tangent added at `u` is symmetric (false while sliding).
+    fn symmetric_tangent(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool;
+
+    /// Augmented Lagrangian update after a converged solve: returns `true`
+    /// if the gap tolerance is violated and multipliers were updated (so the
+    /// increment must be solved again).
+    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool;
+
+    /// Accepts the converged increment (multipliers, friction history).
+    fn commit(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64);
+
+    /// Discards multiplier updates since the last commit (failed increment).
+    fn revert(&mut self);
+}

@@ -1,0 +1,429 @@
+//! Quasi-static implicit Newton–Raphson solver with adaptive load stepping.
+//!
+//! All loads and prescribed displacements of a [`Model`] scale with a load
+//! factor `λ` that goes from 0 to 1 in increments `Δλ`. Each increment:
+//!
+//! 1. predictor: one Newton step from the last equilibrium with the
+//!    prescribed-displacement increment entering the right-hand side as
+//!    `−K_fp Δu_p` (instead of jumping the constrained nodes, which could
+//!    invert the elements next to them);
+//! 2. Newton iterations with a sparse direct solve (Cholesky, LU fallback)
+//!    and a backtracking line search on the residual norm;
+//! 3. convergence when both the free-DOF residual and the iterate
+//!    correction are small relative to the force level and to the
+//!    increment's displacement;
+//! 4. augmented Lagrangian passes of the contact interfaces until their gap
+//!    tolerance holds, then the contact history is committed.
+//!
+//! A failed increment (element inversion, non-finite values, singular
+//! tangent, divergence, too many iterations) is retried with `Δλ` cut back;
+//! easy increments grow `Δλ`. Below the minimum increment the solve stops
+//! with a [`SolveError`] naming the last failure; it never panics on a bad
+//! state.
+
+mod linear;
+#[cfg(test)]
+mod tests;
+
+pub use linear::Factorization;
+
+use super::assembly::{AssemblyError, Constraints, Model, SparseMatrix};
+use super::contact::ContactInterface;
+use linear::LinearSolver;
+use std::fmt;
+
+/// Solver settings (load factor and tolerances are dimensionless).
+#[derive(Clone, Copy, Debug)]
+pub struct SolverOptions {
+    /// First load increment `Δλ`.
+    pub initial_step: f64,
+    /// Smallest increment before giving up.
+    pub min_step: f64,
+    /// Largest increment.
+    pub max_step: f64,
+    /// Newton iterations per increment.
+    pub max_iterations: usize,
+    /// An increment converged in at most this many iterations grows `Δλ`.
+    pub easy_iterations: usize,
+    /// Growth factor of `Δλ` after an easy increment.
+    pub growth: f64,
+    /// Cut-back factor of `Δλ` after a failed increment.
+    pub cutback: f64,
+    /// `‖r_free‖ ≤ force_tolerance · max(‖f_int‖, λ‖f_ext‖)`.
+    pub force_tolerance: f64,
+    /// `‖δu‖ ≤ displacement_tolerance · ‖u − u_start‖` of the increment.
+    pub displacement_tolerance: f64,
+    /// Line-search halvings before the smallest step is taken anyway.
+    pub line_search_halvings: usize,
+    /// Augmented Lagrangian passes per increment.
+    pub max_augmentations: usize,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        Self {
+            initial_step: 0.25,
+            min_step: 1e-4,
+            max_step: 1.0,
+            max_iterations: 25,
+            easy_iterations: 6,
+            growth: 1.5,
+            cutback: 0.5,
+            force_tolerance: 1e-9,
+            displacement_tolerance: 1e-8,
+            line_search_halvings: 6,
+            max_augmentations: 20,
+        }
+    }
+}
+
+/// Why one load increment failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IncrementFailure {
+    /// An element could not be evaluated (typically inverted).
+    Element(AssemblyError),
+    /// The residual became NaN or infinite.
+    NotFinite,
+    /// The linear solve failed (singular tangent).
+    LinearSolve(String),
+    /// The residual grew beyond `10⁶ ×` its first value.
+    Diverged { residual: f64 },
+    /// No convergence within the iteration limit.
+    TooManyIterations { residual: f64 },
+    /// The contact gap tolerance still failed after the allowed passes.
+    GapTolerance,
+}
+
+/// Why the solve stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolveError {
+    /// `Δλ` fell below the minimum at load factor `lambda` (last converged).
+    StepTooSmall {
+        lambda: f64,
+        last_failure: IncrementFailure,
+    },
+    /// The external load could not be assembled.
+    Load(AssemblyError),
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::StepTooSmall { lambda, last_failure } => write!(
+                f,
+                "no convergence beyond load factor {lambda}: last increment failed with {last_failure:?}"
+            ),
+            Self::Load(e) => write!(f, "external load: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+/// One converged increment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepReport {
+    pub lambda: f64,
+    /// Newton iterations, summed over augmentation passes.
+    pub iterations: usize,
+    pub augmentations: usize,
+    /// Solves that fell back to LU.
+    pub lu_solves: usize,
+}
+
+/// Equilibrium at `λ = 1`.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    /// Nodal displacements (m), node-major.
+    pub u: Vec<f64>,
+    /// `f_int + f_contact − f_ext` (N): the reaction at constrained DOFs,
+    /// ≈ 0 elsewhere.
+    pub reaction: Vec<f64>,
+    /// Converged increments in order.
+    pub steps: Vec<StepReport>,
+    /// Failed (cut-back) increments.
+    pub cutbacks: usize,
+}
+
+/// Newton–Raphson solver; keeps the symbolic factorizations between solves
+/// of the same pattern.
+#[derive(Default)]
+pub struct NewtonSolver {
+    pub options: SolverOptions,
+    linear: LinearSolver,
+}
+
+/// Work buffers and problem data of one solve.
+struct Work<'a, 'b> {
+    model: &'a Model,
+    contacts: &'a mut [&'b mut dyn ContactInterface],
+    constraints: Constraints,
+    f_ext: Vec<f64>,
+    residual: Vec<f64>,
+    tangent: SparseMatrix,
+    lu_solves: usize,
+}
+
+impl NewtonSolver {
+    pub fn new(options: SolverOptions) -> Self {
+        Self {
+            options,
+            linear: LinearSolver::default(),
+        }
+    }
+
+    /// Solves `model` with the given contact interfaces from `u = 0`.
+    pub fn solve(
+        &mut self,
+        model: &Model,
+        contacts: &mut [&mut dyn ContactInterface],
+    ) -> Result<Solution, SolveError> {
+        let couplings: Vec<Vec<usize>> = contacts.iter().flat_map(|c| c.couplings()).collect();
+        let ndof = model.dof_count();
+        let mut work = Work {
+            model,
+            contacts,
+            constraints: Constraints::new(ndof, &model.dirichlet),
+            f_ext: model.external_force().map_err(SolveError::Load)?,
+            residual: vec![0.0; ndof],
+            tangent: model.sparsity(&couplings),
+            lu_solves: 0,
+        };
+        let mut u = vec![0.0; ndof];
+        let (mut lambda, mut step) = (0.0, self.options.initial_step.min(self.options.max_step));
+        let (mut steps, mut cutbacks) = (Vec::new(), 0);
+        while lambda < 1.0 {
+            step = step.min(1.0 - lambda);
+            let target = if 1.0 - lambda - step < 1e-12 {
+                1.0
+            } else {
+                lambda + step
+            };
+            work.lu_solves = 0;
+            match self.increment(&mut work, &u, target) {
+                Ok((u_new, iterations, augmentations)) => {
+                    u = u_new;
+                    lambda = target;
+                    for c in work.contacts.iter_mut() {
+                        c.commit(&model.mesh.nodes, &u, lambda);
+                    }
+                    steps.push(StepReport {
+                        lambda,
+                        iterations,
+                        augmentations,
+                        lu_solves: work.lu_solves,
+                    });
+                    if iterations <= self.options.easy_iterations * (augmentations + 1) {
+                        step = (step * self.options.growth).min(self.options.max_step);
+                    }
+                }
+                Err(failure) => {
+                    work.contacts.iter_mut().for_each(|c| c.revert());
+                    cutbacks += 1;
+                    step *= self.options.cutback;
+                    if step < self.options.min_step {
+                        return Err(SolveError::StepTooSmall {
+                            lambda,
+                            last_failure: failure,
+                        });
+                    }
+                }
+            }
+        }
+        let reaction = match evaluate(&mut work, &u, 1.0, false) {
+            Ok(_) => work.residual.clone(),
+            Err(f) => {
+                return Err(SolveError::StepTooSmall {
+                    lambda,
+                    last_failure: f,
+                })
+            }
+        };
+        Ok(Solution {
+            u,
+            reaction,
+            steps,
+            cutbacks,
+        })
+    }
+
+    /// Solves one increment from equilibrium `u0` to load factor `lambda`:
+    /// the converged displacement, Newton iterations and augmentation passes.
+    fn increment(
+        &mut self,
+        work: &mut Work<'_, '_>,
+        u0: &[f64],
+        lambda: f64,
+    ) -> Result<(Vec<f64>, usize, usize), IncrementFailure> {
+        let mut u = u0.to_vec();
+        let mut iterations = 0;
+        for pass in 0..=self.options.max_augmentations {
+            iterations += self.newton(work, u0, &mut u, lambda)?;
+            let mut violated = false;
+            for c in work.contacts.iter_mut() {
+                violated |= c.augment(&work.model.mesh.nodes, &u, lambda);
+            }
+            if !violated {
+                return Ok((u, iterations, pass));
+            }
+        }
+        Err(IncrementFailure::GapTolerance)
+    }
+
+    /// Newton iterations at fixed `lambda`. While the constrained DOFs have
+    /// not reached their prescribed values (the predictor, or a predictor
+    /// shortened by the line search), the missing part `d` enters as
+    /// `r + K d` and is added to the correction.
+    fn newton(
+        &mut self,
+        work: &mut Work<'_, '_>,
+        u_start: &[f64],
+        u: &mut Vec<f64>,
+        lambda: f64,
+    ) -> Result<usize, IncrementFailure> {
+        let opts = self.options;
+        let ndof = u.len();
+        evaluate(work, u, lambda, true)?;
+        let mut delta = vec![0.0; ndof];
+        let mut trial = vec![0.0; ndof];
+        let mut d = vec![0.0; ndof];
+        let mut norm = free_norm(&work.residual, &work.constraints);
+        let mut first_norm = f64::MIN_POSITIVE;
+        for iteration in 0..opts.max_iterations {
+            let predictor = work.constraints.remaining(lambda, u, &mut d);
+            if predictor {
+                work.tangent.mul_vec(&d, &mut delta);
+                work.residual
+                    .iter_mut()
+                    .zip(&delta)
+                    .for_each(|(r, kd)| *r += kd);
+            }
+            if iteration == 0 {
+                // Divergence reference: the first right-hand side.
+                first_norm = free_norm(&work.residual, &work.constraints).max(first_norm);
+            }
+            let symmetric = work
+                .contacts
+                .iter()
+                .all(|c| c.symmetric_tangent(&work.model.mesh.nodes, u, lambda));
+            work.constraints.eliminate(&mut work.tangent);
+            delta
+                .iter_mut()
+                .zip(&work.residual)
+                .for_each(|(x, r)| *x = -r);
+            work.constraints.zero_fixed(&mut delta);
+            let used = self
+                .linear
+                .solve(&work.tangent, symmetric, &mut delta)
+                .map_err(IncrementFailure::LinearSolve)?;
+            work.lu_solves += usize::from(used == Factorization::Lu);
+            if predictor {
+                delta.iter_mut().zip(&d).for_each(|(x, di)| *x += di);
+            }
+            let (alpha, new_norm, scale) =
+                self.line_search(work, u, &delta, &mut trial, lambda, norm, predictor)?;
+            std::mem::swap(u, &mut trial);
+            norm = new_norm;
+            let correction = alpha * delta.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let travel = u
+                .iter()
+                .zip(u_start)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            let constrained = alpha == 1.0 || !predictor;
+            if constrained
+                && norm <= opts.force_tolerance * scale
+                && correction <= opts.displacement_tolerance * travel.max(f64::MIN_POSITIVE)
+            {
+                return Ok(iteration + 1);
+            }
+            if norm > 1e6 * first_norm {
+                return Err(IncrementFailure::Diverged { residual: norm });
+            }
+        }
+        Err(IncrementFailure::TooManyIterations { residual: norm })
+    }
+
+    /// Backtracking on `‖r_free‖`: halves `α` while an element fails or the
+    /// residual does not decrease (a predictor step only needs to be
+    /// evaluable: its reference residual belongs to other prescribed values).
+    /// Leaves residual and tangent of the accepted point in `work`.
+    #[allow(clippy::too_many_arguments)]
+    fn line_search(
+        &self,
+        work: &mut Work<'_, '_>,
+        u: &[f64],
+        delta: &[f64],
+        trial: &mut [f64],
+        lambda: f64,
+        norm: f64,
+        predictor: bool,
+    ) -> Result<(f64, f64, f64), IncrementFailure> {
+        let mut alpha = 1.0;
+        let mut last = IncrementFailure::NotFinite;
+        for halving in 0..=self.options.line_search_halvings {
+            trial
+                .iter_mut()
+                .zip(u.iter().zip(delta))
+                .for_each(|(t, (a, b))| *t = a + alpha * b);
+            match evaluate(work, trial, lambda, true) {
+                Ok(scale) => {
+                    let new_norm = free_norm(&work.residual, &work.constraints);
+                    let last_try = halving == self.options.line_search_halvings;
+                    if predictor || new_norm < norm || last_try {
+                        return Ok((alpha, new_norm, scale));
+                    }
+                }
+                Err(f) => last = f,
+            }
+            alpha *= 0.5;
+        }
+        Err(last)
+    }
+}
+
+/// Residual `r = f_int + f_c − λ f_ext` (all DOFs) and, if asked, the tangent
+/// at `u`, into `work`; returns the force scale `max(‖f_int + f_c‖, λ‖f_ext‖)`.
+fn evaluate(
+    work: &mut Work<'_, '_>,
+    u: &[f64],
+    lambda: f64,
+    with_tangent: bool,
+) -> Result<f64, IncrementFailure> {
+    let tangent = with_tangent.then_some(&mut work.tangent);
+    work.model
+        .internal_force(u, &mut work.residual, tangent)
+        .map_err(IncrementFailure::Element)?;
+    for c in work.contacts.iter() {
+        let tangent = with_tangent.then_some(&mut work.tangent);
+        c.add_force_and_tangent(
+            &work.model.mesh.nodes,
+            u,
+            lambda,
+            &mut work.residual,
+            tangent,
+        );
+    }
+    let internal = work.residual.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let external = lambda * work.f_ext.iter().map(|v| v * v).sum::<f64>().sqrt();
+    work.residual
+        .iter_mut()
+        .zip(&work.f_ext)
+        .for_each(|(r, f)| *r -= lambda * f);
+    if work.residual.iter().all(|v| v.is_finite()) {
+        Ok(internal.max(external))
+    } else {
+        Err(IncrementFailure::NotFinite)
+    }
+}
+
+/// Euclidean norm of the free-DOF entries.
+fn free_norm(r: &[f64], constraints: &Constraints) -> f64 {
+    r.iter()
+        .enumerate()
+        .filter(|&(d, _)| !constraints.is_fixed(d))
+        .map(|(_, v)| v * v)
+        .sum::<f64>()
+        .sqrt()
+}

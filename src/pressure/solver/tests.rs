@@ -1,0 +1,231 @@
+//! Solver verification: homogeneous large-strain compression against the
+//! analytic uniaxial-stress solutions, a TET10 cantilever against beam
+//! theory, self-weight of a laterally confined column, and a clear error
+//! for an impossible problem.
+
+use super::*;
+use crate::pressure::assembly::Section;
+use crate::pressure::material::{Hyperfoam, LinearElastic, Material, NeoHookean};
+use crate::pressure::mesh::{structured_box, ElementKind};
+use nalgebra::Vector3;
+
+/// Block `[0, a]² × [0, h]` with symmetry planes `x = 0`, `y = 0`, `z = 0`.
+fn symmetric_block(
+    kind: ElementKind,
+    cells: [usize; 3],
+    a: f64,
+    h: f64,
+    material: Box<dyn Material>,
+    density: f64,
+) -> Model {
+    let mesh = structured_box(Vector3::zeros(), [a, a, h], cells, kind);
+    let mut model = Model::new(mesh, vec![Section { material, density }]);
+    model.prescribe("x-", 0, 0.0);
+    model.prescribe("y-", 1, 0.0);
+    model.prescribe("z-", 2, 0.0);
+    model
+}
+
+/// Total `z` reaction on a node set.
+fn reaction_z(model: &Model, solution: &Solution, set: &str) -> f64 {
+    model.mesh.node_sets[set]
+        .iter()
+        .map(|&n| solution.reaction[3 * n + 2])
+        .sum()
+}
+
+fn bisect(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(lo) * g(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// 50 % uniaxial compression (stretch 0.5) of a compressible neo-Hookean
+/// block on a TET4 mesh: the state is homogeneous, so the FE solution must
+/// match the analytic one to solver tolerance. One full increment with at
+/// most 4 iterations fails, so the load stepping must cut back and regrow. Analytic:
+/// lateral stretch `t` from `μ(t² − 1) + λ ln(s t²) = 0`, nominal stress
+/// `P = μ s − μ/s + λ ln(s t²)/s`.
+#[test]
+fn large_compression_matches_analytic_neo_hookean() {
+    let (e, nu, a, h, s) = (3.0e4, 0.3, 0.02, 0.02, 0.5);
+    let mat = NeoHookean::from_young_poisson(e, nu);
+    let (mu, lam) = (mat.mu, mat.lambda);
+    let mut model = symmetric_block(ElementKind::Tet4, [2, 2, 2], a, h, Box::new(mat), 0.0);
+    model.prescribe("z+", 2, (s - 1.0) * h);
+    let mut solver = NewtonSolver::new(SolverOptions {
+        initial_step: 1.0,
+        max_iterations: 4,
+        ..Default::default()
+    });
+    let sol = solver.solve(&model, &mut []).unwrap();
+    assert!(sol.cutbacks > 0 && sol.steps.len() > 1);
+    let t = bisect(|t| mu * (t * t - 1.0) + lam * (s * t * t).ln(), 1.0, 2.0);
+    let p = mu * s - mu / s + lam * (s * t * t).ln() / s;
+    let force = reaction_z(&model, &sol, "z+");
+    assert!(
+        (force - p * a * a).abs() < 1e-7 * (p * a * a).abs(),
+        "force {force} vs {}",
+        p * a * a
+    );
+    let corner = model.mesh.node_sets["x+"]
+        .iter()
+        .copied()
+        .find(|n| model.mesh.node_sets["y+"].contains(n))
+        .unwrap();
+    assert!((sol.u[3 * corner] - (t - 1.0) * a).abs() < 1e-9 * a);
+    eprintln!(
+        "neo-Hookean 50 %: P = {p:.1} Pa, t = {t:.4}, steps {:?}, cutbacks {}",
+        sol.steps, sol.cutbacks
+    );
+}
+
+/// 60 % compression of the seat-foam hyperfoam (ν = 0: no lateral strain)
+/// on TET10 in one increment: `P = 2μ/α (s^(α−1) − 1/s)`.
+#[test]
+fn large_compression_matches_analytic_hyperfoam() {
+    let (a, h, s) = (0.02, 0.02, 0.4);
+    let mut model = symmetric_block(
+        ElementKind::Tet10,
+        [1, 1, 2],
+        a,
+        h,
+        Box::new(Hyperfoam::seat_foam_default()),
+        0.0,
+    );
+    model.prescribe("z+", 2, (s - 1.0) * h);
+    let mut solver = NewtonSolver::new(SolverOptions {
+        initial_step: 1.0,
+        ..Default::default()
+    });
+    let sol = solver.solve(&model, &mut []).unwrap();
+    let (mu, alpha) = (0.1e6, 20.0);
+    let p = 2.0 * mu / alpha * (s.powf(alpha - 1.0) - 1.0 / s);
+    let force = reaction_z(&model, &sol, "z+");
+    assert!(
+        (force - p * a * a).abs() < 1e-7 * (p * a * a).abs(),
+        "force {force} vs {}",
+        p * a * a
+    );
+    let lateral = model.mesh.node_sets["x+"]
+        .iter()
+        .map(|&n| sol.u[3 * n].abs())
+        .fold(0.0, f64::max);
+    assert!(lateral < 1e-10 * a);
+    eprintln!(
+        "hyperfoam 60 %: P = {p:.1} Pa, steps {:?}, cutbacks {}",
+        sol.steps, sol.cutbacks
+    );
+}
+
+/// TET10 cantilever (L = 0.1 m, 10 × 10 mm section, clamped at x = 0) under
+/// a small tip load: tip deflection vs Timoshenko beam theory
+/// `δ = PL³/(3EI) + PL/(κGA)`, κ = 5/6.
+#[test]
+fn cantilever_tip_deflection_matches_beam_theory() {
+    let (l, b, e, nu, p) = (0.1, 0.01, 1.0e6, 0.3, 1e-3);
+    let mesh = structured_box(Vector3::zeros(), [l, b, b], [10, 2, 2], ElementKind::Tet10);
+    let mut model = Model::new(
+        mesh,
+        vec![Section {
+            material: Box::new(LinearElastic::new(e, nu)),
+            density: 0.0,
+        }],
+    );
+    for c in 0..3 {
+        model.prescribe("x-", c, 0.0);
+    }
+    let tip = model.mesh.node_sets["x+"].clone();
+    model.nodal_forces = tip
+        .iter()
+        .map(|&n| (3 * n + 2, -p / tip.len() as f64))
+        .collect();
+    let sol = NewtonSolver::default().solve(&model, &mut []).unwrap();
+    let deflection = -tip.iter().map(|&n| sol.u[3 * n + 2]).sum::<f64>() / tip.len() as f64;
+    let inertia = b.powi(4) / 12.0;
+    let g = e / (2.0 * (1.0 + nu));
+    let theory = p * l.powi(3) / (3.0 * e * inertia) + p * l / (5.0 / 6.0 * g * b * b);
+    eprintln!("cantilever: FE {deflection:.4e} m, Timoshenko {theory:.4e} m");
+    assert!((deflection / theory - 1.0).abs() < 0.03);
+}
+
+/// Column of height H on a fixed base with frictionless side walls under its
+/// own weight: total base reaction = weight, and the top settles by
+/// `ρ g H² / (2 M)` with the constrained modulus `M = λ + 2μ` (strain ≈ 1 %).
+#[test]
+fn self_weight_reaction_equals_weight_and_settlement_matches() {
+    let (a, h, rho, e, nu) = (0.02, 0.1, 1000.0, 1.0e5, 0.3);
+    let mut model = symmetric_block(
+        ElementKind::Tet10,
+        [1, 1, 6],
+        a,
+        h,
+        Box::new(NeoHookean::from_young_poisson(e, nu)),
+        rho,
+    );
+    model.prescribe("x+", 0, 0.0);
+    model.prescribe("y+", 1, 0.0);
+    model.gravity = Vector3::new(0.0, 0.0, -9.81);
+    let sol = NewtonSolver::default().solve(&model, &mut []).unwrap();
+    let weight = rho * 9.81 * a * a * h;
+    let base = reaction_z(&model, &sol, "z-");
+    assert!(
+        (base - weight).abs() < 1e-8 * weight,
+        "base reaction {base} vs weight {weight}"
+    );
+    let (lam, mu) = crate::pressure::tensor::lame_from_young_poisson(e, nu);
+    let settlement = rho * 9.81 * h * h / (2.0 * (lam + 2.0 * mu));
+    let top = -model.mesh.node_sets["z+"]
+        .iter()
+        .map(|&n| sol.u[3 * n + 2])
+        .sum::<f64>()
+        / model.mesh.node_sets["z+"].len() as f64;
+    eprintln!("self weight: settlement FE {top:.4e} m, small-strain {settlement:.4e} m");
+    assert!((top / settlement - 1.0).abs() < 0.01);
+}
+
+/// Pressing a block to −150 % of its height cannot succeed: the solver
+/// reports the failure (inverted elements) instead of panicking.
+#[test]
+fn impossible_compression_is_an_error_not_a_panic() {
+    let mut model = symmetric_block(
+        ElementKind::Tet4,
+        [1, 1, 1],
+        0.01,
+        0.01,
+        Box::new(NeoHookean::from_young_poisson(1e4, 0.3)),
+        0.0,
+    );
+    model.prescribe("z+", 2, -0.015);
+    let err = NewtonSolver::new(SolverOptions {
+        min_step: 1e-3,
+        ..Default::default()
+    })
+    .solve(&model, &mut [])
+    .unwrap_err();
+    match &err {
+        SolveError::StepTooSmall {
+            lambda,
+            last_failure,
+        } => {
+            assert!(*lambda < 1.0 / 1.5 + 1e-9, "lambda {lambda}");
+            assert!(
+                matches!(
+                    last_failure,
+                    IncrementFailure::Element(_)
+                        | IncrementFailure::TooManyIterations { .. }
+                        | IncrementFailure::Diverged { .. }
+                ),
+                "{last_failure:?}"
+            );
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    eprintln!("{err}");
+}
