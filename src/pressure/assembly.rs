@@ -98,6 +98,21 @@ impl Model {
             .extend(nodes.iter().map(|&n| (3 * n + component, value)));
     }
 
+    /// Adds a dead-load traction `traction` (Pa, per reference area) on the
+    /// face set `set` at `λ = 1` as consistent nodal forces.
+    ///
+    /// # Panics
+    /// If the set does not exist.
+    pub fn apply_traction(&mut self, set: &str, traction: Vector3<f64>) {
+        for (node, area) in self.mesh.face_nodal_areas(&self.mesh.face_sets[set]) {
+            for i in 0..3 {
+                if traction[i] != 0.0 {
+                    self.nodal_forces.push((3 * node + i, traction[i] * area));
+                }
+            }
+        }
+    }
+
     /// Sparsity pattern of the elements plus extra coupled node groups.
     pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));

@@ -2,6 +2,13 @@
 //! the element residual, with per-step history (friction) and augmented
 //! Lagrangian multiplier updates.
 
+mod gap;
+mod node_to_surface;
+#[cfg(test)]
+mod tests;
+
+pub use node_to_surface::{ContactSettings, Master, NodeContact, NodeToSurface};
+
 use super::assembly::SparseMatrix;
 use nalgebra::Vector3;
 

@@ -135,6 +135,58 @@ impl Mesh {
             .collect()
     }
 
+    /// Consistent nodal areas `∫ N_a dA` (m²) of the faces, for traction
+    /// loads: `A/3` at TET4 face corners; for straight TET10 faces 0 at the
+    /// corners and `A/3` at the mid-edge nodes.
+    pub fn face_nodal_areas(&self, faces: &[Face]) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
+        for &f in faces {
+            let n = self.face_nodes(f);
+            let x = |k: usize| self.nodes[n[k]];
+            let third = (x(1) - x(0)).cross(&(x(2) - x(0))).norm() / 6.0;
+            let carriers = match self.kind {
+                ElementKind::Tet4 => &n[..3],
+                ElementKind::Tet10 => &n[3..],
+            };
+            out.extend(carriers.iter().map(|&node| (node, third)));
+        }
+        out
+    }
+
+    /// Appends the nodes and elements of `other` (same element kind) as a
+    /// separate body: its regions follow this mesh's, and its sets are
+    /// renamed `prefix` + name.
+    ///
+    /// # Panics
+    /// If the element kinds differ.
+    pub fn append(&mut self, other: &Mesh, prefix: &str) {
+        assert_eq!(self.kind, other.kind, "one element kind per mesh");
+        let offset = self.nodes.len();
+        let elements = self.element_count();
+        let regions = self.region_names.len();
+        self.nodes.extend_from_slice(&other.nodes);
+        self.connectivity
+            .extend(other.connectivity.iter().map(|n| n + offset));
+        self.regions
+            .extend(other.regions.iter().map(|r| r + regions));
+        self.region_names
+            .extend(other.region_names.iter().map(|r| format!("{prefix}{r}")));
+        for (name, set) in &other.node_sets {
+            self.node_sets.insert(
+                format!("{prefix}{name}"),
+                set.iter().map(|n| n + offset).collect(),
+            );
+        }
+        for (name, set) in &other.face_sets {
+            let shifted = set.iter().map(|f| Face {
+                element: f.element + elements,
+                local: f.local,
+            });
+            self.face_sets
+                .insert(format!("{prefix}{name}"), shifted.collect());
+        }
+    }
+
     /// Reference volume of element `e` from its corners (straight edges) (m³).
     pub fn corner_volume(&self, e: usize) -> f64 {
         let c = self.element(e);

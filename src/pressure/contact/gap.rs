@@ -1,0 +1,89 @@
+//! Normal gap of a slave node to a master triangle (the plane through it)
+//! with its exact gradient and Hessian with respect to the 12 coordinates
+//! `[x_s, x_1, x_2, x_3]`, for a consistent penalty tangent.
+
+use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
+
+/// Gap `g = (x_s − x_1)·n` of a slave point to the plane of a triangle with
+/// unit normal `n = (x_2 − x_1) × (x_3 − x_1) / |…|` (counter-clockwise
+/// corners seen from the side `n` points to; `g < 0` is penetration).
+pub struct TriangleGap {
+    pub g: f64,
+    pub normal: Vector3<f64>,
+    /// Barycentric coordinates `(ξ_1, ξ_2, ξ_3)` of the projection.
+    pub xi: [f64; 3],
+    pub grad: SVector<f64, 12>,
+    pub hess: SMatrix<f64, 12, 12>,
+}
+
+fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0)
+}
+
+/// Gap of `xs` to the triangle `(x1, x2, x3)`; `None` for a degenerate triangle.
+///
+/// Derivation: with `a = x2 − x1`, `b = x3 − x1`, `d = xs − x1`, the
+/// in-plane part `d − g n = ξ_2 a + ξ_3 b` gives `∂g/∂x_s = n`,
+/// `∂g/∂x_j = −ξ_j n`; differentiating again needs
+/// `∂n = P(−[b]× ∂a + [a]× ∂b)/|a × b|` (`P = I − n⊗n`) and
+/// `∂ξ_α = m^{αβ} [g n·∂a_β + a_β·(∂x_s − Σ ξ_j ∂x_j)]` (`m` the metric of `a, b`).
+pub fn triangle_gap(xs: &Vector3<f64>, x: &[Vector3<f64>; 3]) -> Option<TriangleGap> {
+    let (a, b) = (x[1] - x[0], x[2] - x[0]);
+    let cross = a.cross(&b);
+    let area2 = cross.norm();
+    let metric_inv = Matrix2::new(a.dot(&a), a.dot(&b), a.dot(&b), b.dot(&b)).try_inverse()?;
+    if area2 <= 0.0 {
+        return None;
+    }
+    let n = cross / area2;
+    let d = xs - x[0];
+    let g = d.dot(&n);
+    let local = metric_inv * Vector2::new(a.dot(&d), b.dot(&d));
+    let xi = [1.0 - local[0] - local[1], local[0], local[1]];
+    let mut grad = SVector::<f64, 12>::zeros();
+    grad.fixed_rows_mut::<3>(0).copy_from(&n);
+    for j in 0..3 {
+        grad.fixed_rows_mut::<3>(3 + 3 * j).copy_from(&(-n * xi[j]));
+    }
+    // ∂n/∂x_k for k = s, 1, 2, 3.
+    let p = Matrix3::identity() - n * n.transpose();
+    let dn2 = -p * skew(&b) / area2;
+    let dn3 = p * skew(&a) / area2;
+    let dn = [Matrix3::zeros(), -(dn2 + dn3), dn2, dn3];
+    // ∂ξ_α/∂x_k (row vectors) for α = 2, 3 (indices 0, 1 of `local`).
+    let tangents = [a, b];
+    let dxi_local = |alpha: usize, k: usize| -> Vector3<f64> {
+        (0..2).fold(Vector3::zeros(), |acc, beta| {
+            let mut v = if k == 0 {
+                tangents[beta]
+            } else {
+                -tangents[beta] * xi[k - 1]
+            };
+            if k == beta + 2 {
+                v += n * g; // ∂a_β = ∂x_{β+2} − ∂x_1
+            } else if k == 1 {
+                v -= n * g;
+            }
+            acc + v * metric_inv[(alpha, beta)]
+        })
+    };
+    let mut hess = SMatrix::<f64, 12, 12>::zeros();
+    for k in 0..4 {
+        let dxi2 = dxi_local(0, k);
+        let dxi3 = dxi_local(1, k);
+        let dxi = [-(dxi2 + dxi3), dxi2, dxi3];
+        hess.fixed_view_mut::<3, 3>(0, 3 * k).copy_from(&dn[k]);
+        for j in 0..3 {
+            let block = -n * dxi[j].transpose() - dn[k] * xi[j];
+            hess.fixed_view_mut::<3, 3>(3 + 3 * j, 3 * k)
+                .copy_from(&block);
+        }
+    }
+    Some(TriangleGap {
+        g,
+        normal: n,
+        xi,
+        grad,
+        hess,
+    })
+}

@@ -1,0 +1,460 @@
+//! Node-to-surface penalty contact with augmented Lagrangian normal
+//! multipliers and regularized Coulomb friction, small sliding.
+//!
+//! Normal: contact pressure `p = max(0, λ_N − ε_N g)` (Pa) with gap `g` (m)
+//! and penalty `ε_N` (Pa/m); after each converged solve the multipliers are
+//! set to `λ_N ← p` until the largest penetration is below the gap
+//! tolerance (Uzawa iteration), so the tolerance is met whatever `ε_N`.
+//!
+//! Friction: elastic stick with tangential penalty `ε_T` and a return map
+//! onto the Coulomb cone, `t_trial = P t_n − ε_T Δs`; stick if
+//! `|t_trial| ≤ μ p`, else `t = μ p t_trial/|t_trial|`. `Δs` is the relative
+//! tangential displacement since the last converged increment, `P = I − n⊗n`.
+//!
+//! Small sliding: each slave node keeps the master triangle found at set-up
+//! (closest projection in the reference configuration); its projection
+//! point may drift within and somewhat beyond that triangle.
+//!
+//! Tangent: the normal part is exact (gap Hessian included); the friction
+//! part is exact for a rigid plane and, for a deformable master, omits the
+//! rotation of the tangent plane and the drift of the projection point
+//! within an increment (both of the order of the slip).
+
+use super::gap::triangle_gap;
+use super::ContactInterface;
+use crate::pressure::assembly::SparseMatrix;
+use crate::pressure::mesh::{Face, Mesh};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+/// Contact parameters (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSettings {
+    /// Normal penalty `ε_N` (Pa/m).
+    pub penalty: f64,
+    /// Tangential (stick) penalty `ε_T` (Pa/m).
+    pub tangential_penalty: f64,
+    /// Coulomb friction coefficient `μ`.
+    pub friction: f64,
+    /// Largest accepted penetration (m).
+    pub gap_tolerance: f64,
+}
+
+impl ContactSettings {
+    /// `ε_T = ε_N` and `μ = 0.3` (a typical skin/seat-fabric value; the
+    /// thesis's MADYMO model uses 0.3-order friction for seat contact too).
+    pub fn new(penalty: f64, gap_tolerance: f64) -> Self {
+        Self {
+            penalty,
+            tangential_penalty: penalty,
+            friction: 0.3,
+            gap_tolerance,
+        }
+    }
+}
+
+/// The master side of a contact interface.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Master {
+    /// Rigid plane through `point + λ·travel` with unit normal `normal`
+    /// pointing into the allowed half-space.
+    RigidPlane {
+        point: Vector3<f64>,
+        normal: Vector3<f64>,
+        travel: Vector3<f64>,
+    },
+    /// Outward-oriented linear triangles (mesh node ids) of a deformable body.
+    Surface { triangles: Vec<[usize; 3]> },
+}
+
+impl Master {
+    /// Surface master on the faces of a mesh (TET10 faces split in four).
+    pub fn surface(mesh: &Mesh, faces: &[Face]) -> Self {
+        Master::Surface {
+            triangles: mesh.surface_triangles(faces),
+        }
+    }
+}
+
+/// Contact state of one slave node at a given displacement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeContact {
+    pub node: usize,
+    /// Tributary reference area (m²).
+    pub area: f64,
+    /// Normal gap (m), negative when penetrating.
+    pub gap: f64,
+    /// Contact pressure (Pa).
+    pub pressure: f64,
+    /// Tangential (shear) traction on the slave (Pa).
+    pub shear: Vector3<f64>,
+    /// Master normal at the contact point.
+    pub normal: Vector3<f64>,
+    /// Inside the friction cone (false when sliding or not in contact).
+    pub sticking: bool,
+}
+
+#[derive(Clone, Debug)]
+struct Slave {
+    node: usize,
+    area: f64,
+    /// Master triangle (surface master only).
+    segment: usize,
+    multiplier: f64,
+    committed_multiplier: f64,
+    /// Tangential traction at the last converged increment (Pa).
+    traction: Vector3<f64>,
+    /// Projection coordinates used for the slip measure.
+    xi: [f64; 3],
+    /// Relative position `x_s − Σ ξ_j x_j` at the last converged increment.
+    anchor: Vector3<f64>,
+}
+
+/// Kinematics of one slave node against its master at the current state.
+struct Pair {
+    nodes: [usize; 4],
+    /// Nodes involved: 1 (rigid plane) or 4.
+    count: usize,
+    g: f64,
+    normal: Vector3<f64>,
+    xi: [f64; 3],
+    grad: SVector<f64, 12>,
+    hess: SMatrix<f64, 12, 12>,
+    /// Relative position `x_s − Σ ξ_j x_j` (committed `ξ`) and its
+    /// derivative `T = [I, −ξ_1 I, −ξ_2 I, −ξ_3 I]`.
+    relative: Vector3<f64>,
+    t_op: SMatrix<f64, 3, 12>,
+}
+
+/// Contact force (residual convention) and tangent of one active pair.
+struct Response {
+    force: SVector<f64, 12>,
+    tangent: SMatrix<f64, 12, 12>,
+    pressure: f64,
+    shear: Vector3<f64>,
+    sticking: bool,
+}
+
+/// Node-to-surface contact of a slave face set against a [`Master`].
+#[derive(Clone, Debug)]
+pub struct NodeToSurface {
+    master: Master,
+    pub settings: ContactSettings,
+    slaves: Vec<Slave>,
+}
+
+impl NodeToSurface {
+    /// Interface for the nodes of `slave_faces` (areas lumped from the
+    /// linear sub-triangles). A surface master pairs each slave node with the
+    /// triangle of the closest projection that falls inside it (2 % margin)
+    /// in the reference configuration; nodes with none are left out.
+    pub fn new(
+        mesh: &Mesh,
+        slave_faces: &[Face],
+        master: Master,
+        settings: ContactSettings,
+    ) -> Self {
+        let mut areas = std::collections::BTreeMap::<usize, f64>::new();
+        for t in mesh.surface_triangles(slave_faces) {
+            let x = t.map(|n| mesh.nodes[n]);
+            let third = (x[1] - x[0]).cross(&(x[2] - x[0])).norm() / 6.0;
+            t.iter()
+                .for_each(|&n| *areas.entry(n).or_default() += third);
+        }
+        let zero = vec![0.0; 3 * mesh.nodes.len()];
+        let slaves = areas
+            .into_iter()
+            .filter_map(|(node, area)| {
+                let (segment, xi) = match &master {
+                    Master::RigidPlane { .. } => (0, [1.0, 0.0, 0.0]),
+                    Master::Surface { triangles } => {
+                        closest_triangle(&mesh.nodes, triangles, node)?
+                    }
+                };
+                let anchor =
+                    relative_position(&mesh.nodes, &zero, &master, segment, node, &xi, 0.0);
+                Some(Slave {
+                    node,
+                    area,
+                    segment,
+                    multiplier: 0.0,
+                    committed_multiplier: 0.0,
+                    traction: Vector3::zeros(),
+                    xi,
+                    anchor,
+                })
+            })
+            .collect();
+        Self {
+            master,
+            settings,
+            slaves,
+        }
+    }
+
+    /// Number of paired slave nodes.
+    pub fn slave_count(&self) -> usize {
+        self.slaves.len()
+    }
+
+    /// Per-slave contact state at `u`, `lambda`.
+    pub fn results(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> Vec<NodeContact> {
+        self.slaves
+            .iter()
+            .filter_map(|s| {
+                let pair = self.pair(s, x0, u, lambda)?;
+                let r = self.response(s, &pair);
+                Some(NodeContact {
+                    node: s.node,
+                    area: s.area,
+                    gap: pair.g,
+                    pressure: r.as_ref().map_or(0.0, |r| r.pressure),
+                    shear: r.as_ref().map_or(Vector3::zeros(), |r| r.shear),
+                    normal: pair.normal,
+                    sticking: r.as_ref().is_some_and(|r| r.sticking),
+                })
+            })
+            .collect()
+    }
+
+    fn pair(&self, s: &Slave, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> Option<Pair> {
+        let pos = |n: usize| x0[n] + Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]);
+        let xs = pos(s.node);
+        let relative = relative_position(x0, u, &self.master, s.segment, s.node, &s.xi, lambda);
+        match &self.master {
+            Master::RigidPlane {
+                point,
+                normal,
+                travel,
+            } => {
+                let mut grad = SVector::<f64, 12>::zeros();
+                grad.fixed_rows_mut::<3>(0).copy_from(normal);
+                let mut t_op = SMatrix::<f64, 3, 12>::zeros();
+                t_op.fixed_view_mut::<3, 3>(0, 0)
+                    .copy_from(&Matrix3::identity());
+                Some(Pair {
+                    nodes: [s.node; 4],
+                    count: 1,
+                    g: (xs - point - travel * lambda).dot(normal),
+                    normal: *normal,
+                    xi: s.xi,
+                    grad,
+                    hess: SMatrix::zeros(),
+                    relative,
+                    t_op,
+                })
+            }
+            Master::Surface { triangles } => {
+                let tri = triangles[s.segment];
+                let gap = triangle_gap(&xs, &tri.map(pos))?;
+                let mut t_op = SMatrix::<f64, 3, 12>::zeros();
+                t_op.fixed_view_mut::<3, 3>(0, 0)
+                    .copy_from(&Matrix3::identity());
+                for j in 0..3 {
+                    t_op.fixed_view_mut::<3, 3>(0, 3 + 3 * j)
+                        .copy_from(&(Matrix3::identity() * -s.xi[j]));
+                }
+                Some(Pair {
+                    nodes: [s.node, tri[0], tri[1], tri[2]],
+                    count: 4,
+                    g: gap.g,
+                    normal: gap.normal,
+                    xi: gap.xi,
+                    grad: gap.grad,
+                    hess: gap.hess,
+                    relative,
+                    t_op,
+                })
+            }
+        }
+    }
+
+    /// Force and tangent of an active pair (`None` when open).
+    fn response(&self, s: &Slave, pair: &Pair) -> Option<Response> {
+        let set = &self.settings;
+        let pressure = s.multiplier - set.penalty * pair.g;
+        if pressure < 0.0 {
+            return None;
+        }
+        let area = s.area;
+        let mut force = -pair.grad * (pressure * area);
+        let mut tangent =
+            (pair.grad * pair.grad.transpose() * set.penalty - pair.hess * pressure) * area;
+        let mut shear = Vector3::zeros();
+        let mut sticking = true;
+        if set.friction > 0.0 {
+            let n = pair.normal;
+            let p = Matrix3::identity() - n * n.transpose();
+            let slip = p * (pair.relative - s.anchor);
+            let trial = p * s.traction - slip * set.tangential_penalty;
+            let limit = set.friction * pressure;
+            let d_slip = p * pair.t_op; // ∂(Δs)/∂x
+            let d_traction: SMatrix<f64, 3, 12> = if trial.norm() <= limit {
+                shear = trial;
+                -d_slip * set.tangential_penalty
+            } else {
+                sticking = false;
+                let m = trial / trial.norm();
+                shear = m * limit;
+                let d_pressure = -pair.grad.transpose() * set.penalty;
+                m * d_pressure * set.friction
+                    - (p - m * m.transpose())
+                        * d_slip
+                        * (limit * set.tangential_penalty / trial.norm())
+            };
+            force -= pair.t_op.transpose() * shear * area;
+            tangent -= pair.t_op.transpose() * d_traction * area;
+        }
+        Some(Response {
+            force,
+            tangent,
+            pressure,
+            shear,
+            sticking,
+        })
+    }
+
+    /// Active pairs (slave index, kinematics, response).
+    fn active<'a>(
+        &'a self,
+        x0: &'a [Vector3<f64>],
+        u: &'a [f64],
+        lambda: f64,
+    ) -> impl Iterator<Item = (usize, Pair, Response)> + 'a {
+        (0..self.slaves.len()).filter_map(move |k| {
+            let pair = self.pair(&self.slaves[k], x0, u, lambda)?;
+            let response = self.response(&self.slaves[k], &pair)?;
+            Some((k, pair, response))
+        })
+    }
+}
+
+/// `x_s − Σ ξ_j x_j` for a surface master, `x_s − (point + λ travel)` for a plane.
+fn relative_position(
+    x0: &[Vector3<f64>],
+    u: &[f64],
+    master: &Master,
+    segment: usize,
+    node: usize,
+    xi: &[f64; 3],
+    lambda: f64,
+) -> Vector3<f64> {
+    let pos = |n: usize| x0[n] + Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]);
+    match master {
+        Master::RigidPlane { point, travel, .. } => pos(node) - point - travel * lambda,
+        Master::Surface { triangles } => {
+            let tri = triangles[segment];
+            pos(node) - (0..3).fold(Vector3::zeros(), |acc, j| acc + pos(tri[j]) * xi[j])
+        }
+    }
+}
+
+/// Triangle (not containing `node`) with the smallest `|g|` among those
+/// whose projection of `node` lies inside (2 % barycentric margin).
+fn closest_triangle(
+    x0: &[Vector3<f64>],
+    triangles: &[[usize; 3]],
+    node: usize,
+) -> Option<(usize, [f64; 3])> {
+    let margin = -0.02;
+    triangles
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| !t.contains(&node))
+        .filter_map(|(k, t)| {
+            let gap = triangle_gap(&x0[node], &t.map(|n| x0[n]))?;
+            gap.xi
+                .iter()
+                .all(|&x| x >= margin)
+                .then_some((k, gap.xi, gap.g.abs()))
+        })
+        .min_by(|a, b| a.2.total_cmp(&b.2))
+        .map(|(k, xi, _)| (k, xi))
+}
+
+impl ContactInterface for NodeToSurface {
+    fn couplings(&self) -> Vec<Vec<usize>> {
+        match &self.master {
+            Master::RigidPlane { .. } => Vec::new(), // node blocks are always in the pattern
+            Master::Surface { triangles } => self
+                .slaves
+                .iter()
+                .map(|s| {
+                    let t = triangles[s.segment];
+                    vec![s.node, t[0], t[1], t[2]]
+                })
+                .collect(),
+        }
+    }
+
+    fn add_force_and_tangent(
+        &self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        force: &mut [f64],
+        mut tangent: Option<&mut SparseMatrix>,
+    ) {
+        for (_, pair, r) in self.active(x0, u, lambda) {
+            let nodes = &pair.nodes[..pair.count];
+            for (a, &n) in nodes.iter().enumerate() {
+                for i in 0..3 {
+                    force[3 * n + i] += r.force[3 * a + i];
+                }
+            }
+            if let Some(k) = tangent.as_deref_mut() {
+                k.add_node_block(nodes, |p, q| r.tangent[(p, q)]);
+            }
+        }
+    }
+
+    fn symmetric_tangent(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
+        self.settings.friction == 0.0 || self.active(x0, u, lambda).all(|(_, _, r)| r.sticking)
+    }
+
+    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
+        let penetration = self
+            .active(x0, u, lambda)
+            .map(|(_, pair, _)| -pair.g)
+            .fold(0.0, f64::max);
+        if penetration <= self.settings.gap_tolerance {
+            return false;
+        }
+        let updates: Vec<(usize, f64)> = self
+            .active(x0, u, lambda)
+            .map(|(k, _, r)| (k, r.pressure))
+            .collect();
+        self.slaves.iter_mut().for_each(|s| s.multiplier = 0.0);
+        for (k, p) in updates {
+            self.slaves[k].multiplier = p;
+        }
+        true
+    }
+
+    fn commit(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) {
+        let states: Vec<(Vector3<f64>, [f64; 3])> = self
+            .slaves
+            .iter()
+            .map(|s| match self.pair(s, x0, u, lambda) {
+                Some(pair) => {
+                    let shear = self
+                        .response(s, &pair)
+                        .map_or(Vector3::zeros(), |r| r.shear);
+                    (shear, pair.xi)
+                }
+                None => (Vector3::zeros(), s.xi),
+            })
+            .collect();
+        for (s, (shear, xi)) in self.slaves.iter_mut().zip(states) {
+            s.traction = shear;
+            s.xi = xi;
+            s.anchor = relative_position(x0, u, &self.master, s.segment, s.node, &xi, lambda);
+            s.committed_multiplier = s.multiplier;
+        }
+    }
+
+    fn revert(&mut self) {
+        self.slaves
+            .iter_mut()
+            .for_each(|s| s.multiplier = s.committed_multiplier);
+    }
+}
