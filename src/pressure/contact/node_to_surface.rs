@@ -89,8 +89,12 @@ pub struct NodeContact {
     pub shear: Vector3<f64>,
     /// Master normal at the contact point.
     pub normal: Vector3<f64>,
-    /// Inside the friction cone (false when sliding or not in contact).
+    /// Inside the friction cone at this state (false when sliding or open).
+    /// On a committed state a sliding node sits on the cone and reads as
+    /// sticking; see `slid`.
     pub sticking: bool,
+    /// The node slid in the last committed increment.
+    pub slid: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -107,6 +111,8 @@ struct Slave {
     xi: [f64; 3],
     /// Relative position `x_s − Σ ξ_j x_j` at the last converged increment.
     anchor: Vector3<f64>,
+    /// Slid in the last converged increment.
+    slid: bool,
 }
 
 /// Kinematics of one slave node against its master at the current state.
@@ -181,6 +187,7 @@ impl NodeToSurface {
                     traction: Vector3::zeros(),
                     xi,
                     anchor,
+                    slid: false,
                 })
             })
             .collect();
@@ -211,6 +218,7 @@ impl NodeToSurface {
                     shear: r.as_ref().map_or(Vector3::zeros(), |r| r.shear),
                     normal: pair.normal,
                     sticking: r.as_ref().is_some_and(|r| r.sticking),
+                    slid: s.slid,
                 })
             })
             .collect()
@@ -431,21 +439,20 @@ impl ContactInterface for NodeToSurface {
     }
 
     fn commit(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) {
-        let states: Vec<(Vector3<f64>, [f64; 3])> = self
+        let states: Vec<(Vector3<f64>, [f64; 3], bool)> = self
             .slaves
             .iter()
             .map(|s| match self.pair(s, x0, u, lambda) {
-                Some(pair) => {
-                    let shear = self
-                        .response(s, &pair)
-                        .map_or(Vector3::zeros(), |r| r.shear);
-                    (shear, pair.xi)
-                }
-                None => (Vector3::zeros(), s.xi),
+                Some(pair) => match self.response(s, &pair) {
+                    Some(r) => (r.shear, pair.xi, !r.sticking),
+                    None => (Vector3::zeros(), pair.xi, false),
+                },
+                None => (Vector3::zeros(), s.xi, false),
             })
             .collect();
-        for (s, (shear, xi)) in self.slaves.iter_mut().zip(states) {
+        for (s, (shear, xi, slid)) in self.slaves.iter_mut().zip(states) {
             s.traction = shear;
+            s.slid = slid;
             s.xi = xi;
             s.anchor = relative_position(x0, u, &self.master, s.segment, s.node, &xi, lambda);
             s.committed_multiplier = s.multiplier;

@@ -7,7 +7,7 @@ use super::*;
 use crate::pressure::assembly::{Model, Section};
 use crate::pressure::material::{LinearElastic, NeoHookean};
 use crate::pressure::mesh::{structured_box, ElementKind, Mesh};
-use crate::pressure::solver::{NewtonSolver, Solution, SolverOptions};
+use crate::pressure::solver::{NewtonSolver, SolverOptions};
 use crate::pressure::test_util::Rng;
 use nalgebra::{SMatrix, SVector};
 
@@ -223,4 +223,282 @@ fn block_pressed_on_rigid_plane() {
             assert!(pmax - pmin < 1e-6 * q && (pmax - q).abs() < 1e-6 * q);
         }
     }
+}
+
+/// Quarter of a block `[0, w]² × [0, h]` whose bottom is the paraboloid
+/// `z = r²/(2R)`, graded towards the contact point; TET4.
+fn paraboloid_block(w: f64, h: f64, radius: f64, cells: [usize; 3]) -> Mesh {
+    let mut mesh = structured_box(Vector3::zeros(), [w, w, h], cells, ElementKind::Tet4);
+    let grade = |s: f64| 0.3 * s + 0.7 * s * s; // element size 0.3× uniform at s = 0
+    for x in &mut mesh.nodes {
+        let (gx, gy, gz) = (
+            w * grade(x[0] / w),
+            w * grade(x[1] / w),
+            h * grade(x[2] / h),
+        );
+        let lift = (1.0 - gz / h) * (gx * gx + gy * gy) / (2.0 * radius);
+        *x = Vector3::new(gx, gy, gz + lift);
+    }
+    mesh
+}
+
+/// Hertz: an elastic paraboloid (R = 0.1 m, E = 100 kPa, ν = 0.3, small
+/// strain) pressed 0.4 mm onto a rigid frictionless plane. From the FE
+/// contact force F, Hertz gives `a = (3FR/4E*)^(1/3)`, `E* = E/(1 − ν²)`,
+/// and `p(r) = p0 √(1 − r²/a²)` with `p0 = 3F/(2πa²)`.
+///
+/// Tolerances: the body is finite (height ≈ 4.5a on a rigid base, width
+/// ≈ 9a), which stiffens the contact by a few %; nodal pressures of the
+/// Kuhn surface triangulation carry a ±5 % checkerboard (nodes in more
+/// triangles get larger lumped areas than the pressure field warrants). So
+/// the least-squares Hertz amplitude of the nodal pressures within 5 % of
+/// p0, their RMS deviation from the Hertz profile within 6 % of p0, and the
+/// contact edge within one node spacing of `a`.
+#[test]
+fn paraboloid_on_plane_matches_hertz() {
+    let (w, h, radius, e, nu, depth) = (0.03, 0.03, 0.1, 1.0e5, 0.3, 4e-4);
+    let mesh = paraboloid_block(w, h, radius, [18, 18, 8]);
+    let mut model = Model::new(
+        mesh,
+        vec![Section {
+            material: Box::new(LinearElastic::new(e, nu)),
+            density: 0.0,
+        }],
+    );
+    model.prescribe("x-", 0, 0.0);
+    model.prescribe("y-", 1, 0.0);
+    model.prescribe("z+", 2, -depth);
+    let plane = Master::RigidPlane {
+        point: Vector3::zeros(),
+        normal: Vector3::z(),
+        travel: Vector3::zeros(),
+    };
+    let settings = ContactSettings {
+        friction: 0.0,
+        ..ContactSettings::new(1e10, 5e-7)
+    };
+    let mut contact = NodeToSurface::new(&model.mesh, &model.mesh.face_sets["z-"], plane, settings);
+    let start = std::time::Instant::now();
+    let sol = NewtonSolver::default()
+        .solve(&model, &mut [&mut contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let force = 4.0 * total_contact_force(&results)[2];
+    let e_star = e / (1.0 - nu * nu);
+    let a = (3.0 * force * radius / (4.0 * e_star)).cbrt();
+    let p0 = 3.0 * force / (2.0 * std::f64::consts::PI * a * a);
+    let r = |n: usize| (model.mesh.nodes[n][0].powi(2) + model.mesh.nodes[n][1].powi(2)).sqrt();
+    let shape = |c: &NodeContact| (1.0 - (r(c.node) / a).powi(2)).max(0.0).sqrt();
+    let near: Vec<&NodeContact> = results.iter().filter(|c| r(c.node) < 1.5 * a).collect();
+    let fit = near
+        .iter()
+        .map(|c| c.area * c.pressure * shape(c))
+        .sum::<f64>()
+        / near.iter().map(|c| c.area * shape(c).powi(2)).sum::<f64>();
+    let rms = (near
+        .iter()
+        .map(|c| (c.pressure - p0 * shape(c)).powi(2))
+        .sum::<f64>()
+        / near.len() as f64)
+        .sqrt();
+    let edge_in = results
+        .iter()
+        .filter(|c| c.pressure > 0.0)
+        .map(|c| r(c.node))
+        .fold(0.0, f64::max);
+    let edge_out = results
+        .iter()
+        .filter(|c| c.pressure == 0.0)
+        .map(|c| r(c.node))
+        .fold(f64::MAX, f64::min);
+    let mut axis: Vec<f64> = results
+        .iter()
+        .map(|c| model.mesh.nodes[c.node])
+        .filter(|x| x[1] == 0.0)
+        .map(|x| x[0])
+        .collect();
+    axis.sort_by(f64::total_cmp);
+    let spacing = axis
+        .windows(2)
+        .find(|p| p[0] <= a && a < p[1])
+        .map(|p| p[1] - p[0])
+        .unwrap();
+    eprintln!(
+        "Hertz: F = {force:.4} N, a = {:.3} mm (FE edge {:.3}..{:.3} mm, spacing {:.3} mm), p0 = {p0:.0} Pa, FE fit {fit:.0} Pa ({:+.1} %), RMS {:.1} % of p0, {} DOF, {} steps, {:.2} s",
+        a * 1e3, edge_out * 1e3, edge_in * 1e3, spacing * 1e3, 100.0 * (fit / p0 - 1.0), 100.0 * rms / p0, model.dof_count(), sol.steps.len(), start.elapsed().as_secs_f64()
+    );
+    assert!((fit / p0 - 1.0).abs() < 0.05);
+    assert!(rms < 0.06 * p0);
+    assert!((edge_in - a).abs() <= spacing && (edge_out - a).abs() <= spacing);
+}
+
+/// Block `[0, 0.02]² × [0, 0.005]` on a rigid plane with Coulomb friction
+/// (μ = 0.3), top pressure q, symmetry plane y = 0; x is free but for
+/// friction. Flat, so that the tipping moment of a top shear load changes
+/// the base pressure by only ≈ ±6 (τ/q)(h/a) q = ±1.5 (τ/q) q.
+fn friction_block(shear_traction: f64, top_slide: Option<f64>) -> (Model, NodeToSurface) {
+    let mesh = structured_box(
+        Vector3::zeros(),
+        [0.02, 0.02, 0.005],
+        [2, 2, 1],
+        ElementKind::Tet4,
+    );
+    // ν = 0: no lateral expansion, which friction would resist non-uniformly.
+    let mut model = Model::new(mesh, vec![neo_hookean_section(1e5, 0.0, 0.0)]);
+    model.prescribe("y-", 1, 0.0);
+    model.apply_traction("z+", Vector3::new(shear_traction, 0.0, -FRICTION_Q));
+    if let Some(slide) = top_slide {
+        model.prescribe("z+", 0, slide);
+    }
+    let plane = Master::RigidPlane {
+        point: Vector3::zeros(),
+        normal: Vector3::z(),
+        travel: Vector3::zeros(),
+    };
+    let contact = NodeToSurface::new(
+        &model.mesh,
+        &model.mesh.face_sets["z-"],
+        plane,
+        ContactSettings::new(1e8, 1e-7),
+    );
+    (model, contact)
+}
+
+const FRICTION_Q: f64 = 5e3;
+
+/// Normal load N = 2 N. Tangential load 0.3 N below μN = 0.6 N: every node
+/// sticks (the trailing edge keeps p ≳ 0.78 q, so μp > τ), friction carries
+/// the load, the base only slips elastically (`τ/ε_T`). Tangential load 0.8 N above μN: no equilibrium, reported as
+/// an error. Imposed slide of the top by 1 mm: every node slides and the
+/// friction force is μN.
+#[test]
+fn friction_sticks_below_and_slips_above_coulomb_limit() {
+    let (area, mu) = (4e-4, 0.3);
+    let normal = FRICTION_Q * area;
+    let (model, mut contact) = friction_block(0.15 * FRICTION_Q, None);
+    let sol = NewtonSolver::default()
+        .solve(&model, &mut [&mut contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let force = total_contact_force(&results);
+    assert!(results.iter().all(|r| r.sticking && !r.slid));
+    assert!(
+        (force[0] + 0.15 * normal).abs() < 1e-9 * normal
+            && (force[2] - normal).abs() < 1e-9 * normal
+    );
+    let base_slip = model.mesh.node_sets["z-"]
+        .iter()
+        .map(|&n| sol.u[3 * n].abs())
+        .fold(0.0, f64::max);
+    let elastic = 0.15 * FRICTION_Q / contact.settings.tangential_penalty;
+    eprintln!("stick: friction {:.4} N of μN = {:.4} N, base slip {base_slip:.2e} m (elastic τ/ε_T = {elastic:.2e} m)", -force[0], mu * normal);
+    assert!(base_slip < 1.5 * elastic);
+
+    let (model, mut contact) = friction_block(0.4 * FRICTION_Q, None);
+    let options = SolverOptions {
+        min_step: 1e-2,
+        ..Default::default()
+    };
+    let err = NewtonSolver::new(options)
+        .solve(&model, &mut [&mut contact])
+        .unwrap_err();
+    eprintln!("over the limit: {err}");
+    assert!(
+        matches!(err, crate::pressure::solver::SolveError::StepTooSmall { lambda, .. } if lambda == 0.0)
+    );
+
+    let (model, mut contact) = friction_block(0.0, Some(1e-3));
+    let sol = NewtonSolver::default()
+        .solve(&model, &mut [&mut contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let force = total_contact_force(&results);
+    let base_slide = model.mesh.node_sets["z-"]
+        .iter()
+        .map(|&n| sol.u[3 * n])
+        .fold(f64::MAX, f64::min);
+    eprintln!(
+        "slip: friction {:.6} N (μN = {:.6} N), base slid ≥ {base_slide:.3e} m, LU solves {}",
+        -force[0],
+        mu * normal,
+        sol.steps.iter().map(|s| s.lu_solves).sum::<usize>()
+    );
+    assert!(results.iter().all(|r| r.slid && r.pressure > 0.0));
+    // Slip directions have a small y part (|t_y| ≲ 10⁻² |t_x|), hence 10⁻⁴.
+    assert!(
+        (force[0] + mu * force[2]).abs() < 1e-4 * normal
+            && (force[2] - normal).abs() < 1e-9 * normal
+    );
+    assert!(base_slide > 0.5e-3);
+    assert!(
+        sol.steps.iter().any(|s| s.lu_solves > 0),
+        "sliding tangent is unsymmetric"
+    );
+}
+
+/// An upper block (3 × 3 cells) on a lower block of the same footprint
+/// (4 × 4 cells, base fixed in z), non-matching meshes, frictionless,
+/// symmetry planes x = 0 and y = 0 for both, top pressure q: the contact
+/// carries the load to the base, penetration within tolerance, and the
+/// nodal pressure is within ±30 % of q. Node-to-surface on non-matching
+/// meshes does not pass the contact patch test (Taylor & Papadopoulos
+/// 1991): the master receives the slave forces by projection weights, not
+/// its own consistent split, and its surface waves on the element scale;
+/// here the nodal pressures span 0.76–1.26 q.
+#[test]
+fn block_on_deformable_block() {
+    let (a, q, tol) = (0.02, 5e3, 1e-7);
+    let mut mesh = structured_box(Vector3::zeros(), [a, a, 0.01], [4, 4, 2], ElementKind::Tet4);
+    mesh.append(
+        &structured_box(
+            Vector3::new(0.0, 0.0, 0.01),
+            [a, a, 0.01],
+            [3, 3, 1],
+            ElementKind::Tet4,
+        ),
+        "upper/",
+    );
+    let mut model = Model::new(
+        mesh,
+        vec![
+            neo_hookean_section(1e5, 0.3, 0.0),
+            neo_hookean_section(1e5, 0.3, 0.0),
+        ],
+    );
+    for prefix in ["", "upper/"] {
+        model.prescribe(&format!("{prefix}x-"), 0, 0.0);
+        model.prescribe(&format!("{prefix}y-"), 1, 0.0);
+    }
+    model.prescribe("z-", 2, 0.0);
+    model.apply_traction("upper/z+", Vector3::new(0.0, 0.0, -q));
+    let master = Master::surface(&model.mesh, &model.mesh.face_sets["z+"]);
+    let settings = ContactSettings {
+        friction: 0.0,
+        ..ContactSettings::new(1e8, tol)
+    };
+    let mut contact = NodeToSurface::new(
+        &model.mesh,
+        &model.mesh.face_sets["upper/z-"],
+        master,
+        settings,
+    );
+    assert_eq!(contact.slave_count(), 16);
+    let sol = NewtonSolver::default()
+        .solve(&model, &mut [&mut contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let load = q * a * a;
+    let base: f64 = model.mesh.node_sets["z-"]
+        .iter()
+        .map(|&n| sol.reaction[3 * n + 2])
+        .sum();
+    let force = total_contact_force(&results);
+    let (pmin, pmax) = results.iter().fold((f64::MAX, 0.0f64), |(lo, hi), r| {
+        (lo.min(r.pressure), hi.max(r.pressure))
+    });
+    let max_pen = results.iter().map(|r| -r.gap).fold(0.0, f64::max);
+    eprintln!("two blocks: contact {:.6} N, base {base:.6} N, load {load:.6} N, pressure {pmin:.1}..{pmax:.1} Pa, penetration {max_pen:.2e} m, steps {}", force[2], sol.steps.len());
+    assert!((force[2] - load).abs() < 1e-8 * load && (base - load).abs() < 1e-8 * load);
+    assert!(max_pen <= tol * (1.0 + 1e-9));
+    assert!(pmin > 0.7 * q && pmax < 1.3 * q);
 }
