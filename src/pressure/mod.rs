@@ -1,14 +1,39 @@
 //! Implicit nonlinear finite-element building blocks for the seat-pressure
-//! (buttocks-on-cushion) model of Verver (2004), Chapter 5.
+//! (buttocks-on-cushion) model of Verver (2004), Chapter 5, kept as separate
+//! pieces in the manner of FEBio:
 //!
 //! * [`material`]: hyperelastic materials (`W`, 2nd Piola–Kirchhoff `S`,
 //!   consistent tangent `∂S/∂E`);
 //! * [`element`]: total-Lagrangian TET4 and TET10 solid elements (internal
-//!   force, material + geometric tangent stiffness).
+//!   force, material + geometric tangent stiffness, consistent nodal
+//!   volumes for body forces);
+//! * [`mesh`]: tetrahedral meshes with regions, node sets and face sets; a
+//!   structured box mesher (Kuhn split, conforming), a Gmsh MSH 4.1 ASCII
+//!   importer and a quality report;
+//! * [`assembly`]: a [`assembly::Model`] (mesh, one material section per
+//!   region, gravity, nodal and traction loads, prescribed displacements)
+//!   assembled into a global residual and a sparse CSC tangent whose
+//!   pattern is built once and refilled in place every iteration;
+//! * [`contact`]: the [`contact::ContactInterface`] the solver drives and
+//!   its node-to-surface implementation (rigid plane or deformable surface
+//!   master; augmented Lagrangian normal contact with a gap tolerance,
+//!   regularized Coulomb friction, per-node pressure and shear);
+//! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
+//!   prescribed-displacement predictor, faer sparse Cholesky (LU when the
+//!   tangent is unsymmetric or indefinite, symbolic factorizations reused),
+//!   residual line search, adaptive load stepping and a
+//!   [`solver::SolveError`] instead of panics.
+//!
+//! A solve: build a `Model`, create contact interfaces from its face sets,
+//! call `NewtonSolver::solve(&model, &mut [&mut contact])`, then read
+//! `Solution::u`, `Solution::reaction` and `NodeToSurface::results`.
+//! On a 0.4 × 0.4 × 0.1 m TET10 foam block (9 801 nodes, 29 403 DOF) one
+//! Newton iteration takes ≈ 1 s with Cholesky and ≈ 2.3 s with LU on one
+//! core (`cargo test --release --lib cushion_block_benchmark -- --ignored`).
 //!
 //! Conventions: SI units; Voigt order `11, 22, 33, 12, 23, 13` with
-//! engineering shear strain (see [`tensor`]); element DOFs node-major
-//! `[u1x, u1y, u1z, u2x, …]`.
+//! engineering shear strain (see [`tensor`]); element and global DOFs
+//! node-major `[u1x, u1y, u1z, u2x, …]`.
 
 pub mod assembly;
 pub mod contact;

@@ -229,3 +229,61 @@ fn impossible_compression_is_an_error_not_a_panic() {
     }
     eprintln!("{err}");
 }
+
+/// Benchmark (run with `--ignored --nocapture`): a 0.4 × 0.4 × 0.1 m seat
+/// foam cushion block of ≈ 10 k TET10 nodes, base fixed, compressed 30 mm
+/// by a rigid plane moving down onto its top (frictional contact). Prints
+/// DOFs, tangent nonzeros, increments, iterations and wall time.
+#[test]
+#[ignore = "benchmark: ~10 k-node cushion solve"]
+fn cushion_block_benchmark() {
+    use crate::pressure::contact::{ContactSettings, Master, NodeToSurface};
+    let (size, thickness, travel) = (0.4, 0.1, 0.03);
+    let mesh = structured_box(
+        Vector3::zeros(),
+        [size, size, thickness],
+        [16, 16, 4],
+        ElementKind::Tet10,
+    );
+    let mut model = Model::new(
+        mesh,
+        vec![Section {
+            material: Box::new(Hyperfoam::seat_foam_default()),
+            density: 30.0,
+        }],
+    );
+    for c in 0..3 {
+        model.prescribe("z-", c, 0.0);
+    }
+    model.gravity = Vector3::new(0.0, 0.0, -9.81);
+    let plane = Master::RigidPlane {
+        point: Vector3::new(0.0, 0.0, thickness),
+        normal: -Vector3::z(),
+        travel: Vector3::new(0.0, 0.0, -travel),
+    };
+    let e0 = 0.2e6; // foam small-strain modulus (Hyperfoam::seat_foam_default)
+    let h = thickness / 8.0; // node spacing through the thickness
+    let mut contact = NodeToSurface::new(
+        &model.mesh,
+        &model.mesh.face_sets["z+"],
+        plane,
+        ContactSettings::new(10.0 * e0 / h, 1e-5),
+    );
+    let start = std::time::Instant::now();
+    let mut solver = NewtonSolver::default();
+    let sol = solver.solve(&model, &mut [&mut contact]).unwrap();
+    let elapsed = start.elapsed().as_secs_f64();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let force: f64 = results.iter().map(|r| r.pressure * r.area).sum();
+    let iterations: usize = sol.steps.iter().map(|s| s.iterations).sum();
+    eprintln!(
+        "cushion: {} nodes, {} DOF, {} TET10, tangent nnz {}, {} increments ({} cut back), {iterations} Newton iterations, {:.2} s total, {:.3} s per iteration; plate force {force:.1} N ({:.1} kPa mean)",
+        model.mesh.nodes.len(), model.dof_count(), model.mesh.element_count(), model.sparsity(&[]).nnz(), sol.steps.len(), sol.cutbacks, elapsed, elapsed / iterations as f64, force / (size * size) * 1e-3
+    );
+    eprintln!("{:?}", sol.steps);
+    // ν = 0 foam under a frictional plate: uniaxial strain, stretch 0.7, so
+    // the plate pressure is the hyperfoam's 2μ/α (s^(α−1) − 1/s).
+    let s: f64 = 1.0 - travel / thickness;
+    let analytic = -2.0 * 0.1e6 / 20.0 * (s.powi(19) - 1.0 / s);
+    assert!((force / (size * size) / analytic - 1.0).abs() < 0.01);
+}
