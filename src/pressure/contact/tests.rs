@@ -147,6 +147,16 @@ fn contact_tangents_match_central_differences() {
     }
 }
 
+/// Contact of the face set `"z-"` with the rigid floor `z = 0`.
+fn floor_contact(model: &Model, settings: ContactSettings) -> NodeToSurface {
+    let floor = Master::RigidPlane {
+        point: Vector3::zeros(),
+        normal: Vector3::z(),
+        travel: Vector3::zeros(),
+    };
+    NodeToSurface::new(&model.mesh, &model.mesh.face_sets["z-"], floor, settings)
+}
+
 fn neo_hookean_section(e: f64, nu: f64, density: f64) -> Section {
     Section {
         material: Box::new(NeoHookean::from_young_poisson(e, nu)),
@@ -182,17 +192,11 @@ fn block_pressed_on_rigid_plane() {
         model.prescribe("y-", 1, 0.0);
         model.apply_traction("z+", Vector3::new(0.0, 0.0, -q));
         model.gravity = Vector3::new(0.0, 0.0, -gravity);
-        let plane = Master::RigidPlane {
-            point: Vector3::zeros(),
-            normal: Vector3::z(),
-            travel: Vector3::zeros(),
-        };
         let settings = ContactSettings {
             friction: 0.0,
             ..ContactSettings::new(10.0 * 1e5 / h, tol)
         };
-        let mut contact =
-            NodeToSurface::new(&model.mesh, &model.mesh.face_sets["z-"], plane, settings);
+        let mut contact = floor_contact(&model, settings);
         let sol = NewtonSolver::default()
             .solve(&model, &mut [&mut contact])
             .unwrap();
@@ -268,16 +272,11 @@ fn paraboloid_on_plane_matches_hertz() {
     model.prescribe("x-", 0, 0.0);
     model.prescribe("y-", 1, 0.0);
     model.prescribe("z+", 2, -depth);
-    let plane = Master::RigidPlane {
-        point: Vector3::zeros(),
-        normal: Vector3::z(),
-        travel: Vector3::zeros(),
-    };
     let settings = ContactSettings {
         friction: 0.0,
         ..ContactSettings::new(1e10, 5e-7)
     };
-    let mut contact = NodeToSurface::new(&model.mesh, &model.mesh.face_sets["z-"], plane, settings);
+    let mut contact = floor_contact(&model, settings);
     let start = std::time::Instant::now();
     let sol = NewtonSolver::default()
         .solve(&model, &mut [&mut contact])
@@ -350,17 +349,7 @@ fn friction_block(shear_traction: f64, top_slide: Option<f64>) -> (Model, NodeTo
     if let Some(slide) = top_slide {
         model.prescribe("z+", 0, slide);
     }
-    let plane = Master::RigidPlane {
-        point: Vector3::zeros(),
-        normal: Vector3::z(),
-        travel: Vector3::zeros(),
-    };
-    let contact = NodeToSurface::new(
-        &model.mesh,
-        &model.mesh.face_sets["z-"],
-        plane,
-        ContactSettings::new(1e8, 1e-7),
-    );
+    let contact = floor_contact(&model, ContactSettings::new(1e8, 1e-7));
     (model, contact)
 }
 

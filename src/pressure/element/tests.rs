@@ -9,7 +9,9 @@ use crate::pressure::material::{
     cauchy_stress, CompressibleMooneyRivlin, DecoupledMooneyRivlin, Hyperfoam, HyperfoamTerm,
     LinearElastic, NeoHookean, StVenantKirchhoff, SKIN_E, SKIN_NU,
 };
-use crate::pressure::test_util::{random_rotation, Rng};
+use crate::pressure::test_util::{
+    bisect, hyperfoam_uniaxial_exact, neo_hookean_uniaxial, random_rotation, Rng,
+};
 use nalgebra::{DVector, Rotation3};
 
 /// Element edge length scale (m).
@@ -340,30 +342,11 @@ fn uniaxial<const N: usize, const D: usize>(
     (top / (size * size), 1.0 + u[3 * corner] / size)
 }
 
-fn bisect(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if (g(mid) > 0.0) == (g(hi) > 0.0) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 #[test]
 fn uniaxial_compression_matches_analytic_neo_hookean() {
     let (size, stretch) = (0.1, 0.6);
     let mat = NeoHookean::from_young_poisson(3.0e4, 0.3);
-    let (mu, lam) = (mat.mu, mat.lambda);
-    // Lateral stretch a from σ11 = 0: μ(a² − 1) + λ ln(a² λ3) = 0.
-    let a = bisect(
-        |a| mu * (a * a - 1.0) + lam * (a * a * stretch).ln(),
-        0.5,
-        2.0,
-    );
-    let p_exact = (mu * (stretch * stretch - 1.0) + lam * (a * a * stretch).ln()) / stretch;
+    let (p_exact, a) = neo_hookean_uniaxial(mat.mu, mat.lambda, stretch);
     let mesh = cube_tet10(2, size);
     let (p10, a10) = uniaxial::<10, 30>(
         &mesh,
@@ -387,18 +370,6 @@ fn uniaxial_compression_matches_analytic_neo_hookean() {
         );
         assert!((lat - a).abs() < 1e-9, "lateral stretch {lat}, exact {a}");
     }
-}
-
-/// Analytic uniaxial response of a hyperfoam with common `ν`:
-/// `λ⊥ = λ^(−ν)`, `J = λ^(1 − 2ν)`, `P = Σ 2μ/α (λ^α − J^(−αβ)) / λ`.
-fn hyperfoam_uniaxial_exact(terms: &[HyperfoamTerm], stretch: f64) -> (f64, f64) {
-    let nu = terms[0].nu;
-    let (j, beta) = (stretch.powf(1.0 - 2.0 * nu), nu / (1.0 - 2.0 * nu));
-    let p = terms
-        .iter()
-        .map(|t| 2.0 * t.mu / t.alpha * (stretch.powf(t.alpha) - j.powf(-t.alpha * beta)) / stretch)
-        .sum();
-    (p, stretch.powf(-nu))
 }
 
 #[test]

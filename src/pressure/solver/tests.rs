@@ -5,9 +5,18 @@
 
 use super::*;
 use crate::pressure::assembly::Section;
+use crate::pressure::material::HyperfoamTerm;
 use crate::pressure::material::{Hyperfoam, LinearElastic, Material, NeoHookean};
 use crate::pressure::mesh::{structured_box, ElementKind};
+use crate::pressure::test_util::{hyperfoam_uniaxial_exact, neo_hookean_uniaxial};
 use nalgebra::Vector3;
+
+/// The term of `Hyperfoam::seat_foam_default()`.
+const SEAT_FOAM: HyperfoamTerm = HyperfoamTerm {
+    mu: 0.1e6,
+    alpha: 20.0,
+    nu: 0.0,
+};
 
 /// Block `[0, a]² × [0, h]` with symmetry planes `x = 0`, `y = 0`, `z = 0`.
 fn symmetric_block(
@@ -34,29 +43,15 @@ fn reaction_z(model: &Model, solution: &Solution, set: &str) -> f64 {
         .sum()
 }
 
-fn bisect(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if g(lo) * g(mid) <= 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 /// 50 % uniaxial compression (stretch 0.5) of a compressible neo-Hookean
 /// block on a TET4 mesh: the state is homogeneous, so the FE solution must
 /// match the analytic one to solver tolerance. One full increment with at
-/// most 4 iterations fails, so the load stepping must cut back and regrow. Analytic:
-/// lateral stretch `t` from `μ(t² − 1) + λ ln(s t²) = 0`, nominal stress
-/// `P = μ s − μ/s + λ ln(s t²)/s`.
+/// most 4 iterations fails, so the load stepping must cut back and regrow.
 #[test]
 fn large_compression_matches_analytic_neo_hookean() {
     let (e, nu, a, h, s) = (3.0e4, 0.3, 0.02, 0.02, 0.5);
     let mat = NeoHookean::from_young_poisson(e, nu);
-    let (mu, lam) = (mat.mu, mat.lambda);
+    let (p, t) = neo_hookean_uniaxial(mat.mu, mat.lambda, s);
     let mut model = symmetric_block(ElementKind::Tet4, [2, 2, 2], a, h, Box::new(mat), 0.0);
     model.prescribe("z+", 2, (s - 1.0) * h);
     let mut solver = NewtonSolver::new(SolverOptions {
@@ -66,8 +61,6 @@ fn large_compression_matches_analytic_neo_hookean() {
     });
     let sol = solver.solve(&model, &mut []).unwrap();
     assert!(sol.cutbacks > 0 && sol.steps.len() > 1);
-    let t = bisect(|t| mu * (t * t - 1.0) + lam * (s * t * t).ln(), 1.0, 2.0);
-    let p = mu * s - mu / s + lam * (s * t * t).ln() / s;
     let force = reaction_z(&model, &sol, "z+");
     assert!(
         (force - p * a * a).abs() < 1e-7 * (p * a * a).abs(),
@@ -87,7 +80,7 @@ fn large_compression_matches_analytic_neo_hookean() {
 }
 
 /// 60 % compression of the seat-foam hyperfoam (ν = 0: no lateral strain)
-/// on TET10 in one increment: `P = 2μ/α (s^(α−1) − 1/s)`.
+/// on TET10 in one increment.
 #[test]
 fn large_compression_matches_analytic_hyperfoam() {
     let (a, h, s) = (0.02, 0.02, 0.4);
@@ -105,8 +98,7 @@ fn large_compression_matches_analytic_hyperfoam() {
         ..Default::default()
     });
     let sol = solver.solve(&model, &mut []).unwrap();
-    let (mu, alpha) = (0.1e6, 20.0);
-    let p = 2.0 * mu / alpha * (s.powf(alpha - 1.0) - 1.0 / s);
+    let (p, _) = hyperfoam_uniaxial_exact(&[SEAT_FOAM], s);
     let force = reaction_z(&model, &sol, "z+");
     assert!(
         (force - p * a * a).abs() < 1e-7 * (p * a * a).abs(),
@@ -261,7 +253,7 @@ fn cushion_block_benchmark() {
         normal: -Vector3::z(),
         travel: Vector3::new(0.0, 0.0, -travel),
     };
-    let e0 = 0.2e6; // foam small-strain modulus (Hyperfoam::seat_foam_default)
+    let e0 = 2.0 * SEAT_FOAM.mu; // small-strain modulus E0 = 2μ(1 + ν)
     let h = thickness / 8.0; // node spacing through the thickness
     let mut contact = NodeToSurface::new(
         &model.mesh,
@@ -281,9 +273,7 @@ fn cushion_block_benchmark() {
         model.mesh.nodes.len(), model.dof_count(), model.mesh.element_count(), model.sparsity(&[]).nnz(), sol.steps.len(), sol.cutbacks, elapsed, elapsed / iterations as f64, force / (size * size) * 1e-3
     );
     eprintln!("{:?}", sol.steps);
-    // ν = 0 foam under a frictional plate: uniaxial strain, stretch 0.7, so
-    // the plate pressure is the hyperfoam's 2μ/α (s^(α−1) − 1/s).
-    let s: f64 = 1.0 - travel / thickness;
-    let analytic = -2.0 * 0.1e6 / 20.0 * (s.powi(19) - 1.0 / s);
-    assert!((force / (size * size) / analytic - 1.0).abs() < 0.01);
+    // ν = 0 foam under a frictional plate: uniaxial strain = uniaxial stress.
+    let (analytic, _) = hyperfoam_uniaxial_exact(&[SEAT_FOAM], 1.0 - travel / thickness);
+    assert!((-force / (size * size) / analytic - 1.0).abs() < 0.01);
 }
