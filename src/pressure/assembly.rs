@@ -113,6 +113,16 @@ impl Model {
         }
     }
 
+    /// Nodes that belong to no element (they carry no stiffness; a Gmsh file
+    /// may hold geometry points that are not mesh nodes of any tetrahedron).
+    pub fn orphan_nodes(&self) -> Vec<usize> {
+        let mut used = vec![false; self.mesh.nodes.len()];
+        for e in 0..self.mesh.element_count() {
+            self.mesh.element(e).iter().for_each(|&n| used[n] = true);
+        }
+        (0..used.len()).filter(|&n| !used[n]).collect()
+    }
+
     /// Sparsity pattern of the elements plus extra coupled node groups.
     pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));

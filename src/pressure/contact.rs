@@ -7,7 +7,9 @@ mod node_to_surface;
 #[cfg(test)]
 mod tests;
 
-pub use node_to_surface::{ContactSettings, Master, NodeContact, NodeToSurface};
+pub use node_to_surface::{
+    contact_area, total_force, ContactSettings, Master, NodeContact, NodeToSurface,
+};
 
 use super::assembly::SparseMatrix;
 use nalgebra::Vector3;

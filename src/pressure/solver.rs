@@ -183,7 +183,7 @@ impl NewtonSolver {
         let mut work = Work {
             model,
             contacts,
-            constraints: Constraints::new(ndof, &model.dirichlet),
+            constraints: Constraints::new(ndof, &fixed_dofs(model)),
             f_ext: model.external_force().map_err(SolveError::Load)?,
             residual: vec![0.0; ndof],
             tangent: model.sparsity(&couplings),
@@ -416,6 +416,14 @@ fn evaluate(
     } else {
         Err(IncrementFailure::NotFinite)
     }
+}
+
+/// Prescribed DOFs plus the DOFs of orphan nodes, held at zero (they would
+/// make the tangent singular).
+fn fixed_dofs(model: &Model) -> Vec<(usize, f64)> {
+    let orphans = model.orphan_nodes().into_iter();
+    let held = orphans.flat_map(|n| (0..3).map(move |i| (3 * n + i, 0.0)));
+    model.dirichlet.iter().copied().chain(held).collect()
 }
 
 /// Euclidean norm of the free-DOF entries.

@@ -97,6 +97,22 @@ pub struct NodeContact {
     pub slid: bool,
 }
 
+/// Total force (N) that the master exerts on the slave nodes.
+pub fn total_force(results: &[NodeContact]) -> Vector3<f64> {
+    results.iter().fold(Vector3::zeros(), |sum, r| {
+        sum + (r.normal * r.pressure + r.shear) * r.area
+    })
+}
+
+/// Contact area (m²): tributary area of the nodes carrying pressure.
+pub fn contact_area(results: &[NodeContact]) -> f64 {
+    results
+        .iter()
+        .filter(|r| r.pressure > 0.0)
+        .map(|r| r.area)
+        .sum()
+}
+
 #[derive(Clone, Debug)]
 struct Slave {
     node: usize,

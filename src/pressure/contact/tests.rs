@@ -164,12 +164,6 @@ fn neo_hookean_section(e: f64, nu: f64, density: f64) -> Section {
     }
 }
 
-fn total_contact_force(results: &[NodeContact]) -> Vector3<f64> {
-    results.iter().fold(Vector3::zeros(), |s, r| {
-        s + (r.normal * r.pressure + r.shear) * r.area
-    })
-}
-
 /// Frictionless block on a rigid plane (symmetry planes x = 0, y = 0) under
 /// a uniform top pressure: contact force = load, uniform contact pressure
 /// for TET4 (homogeneous state); with gravity the force also carries the
@@ -202,7 +196,7 @@ fn block_pressed_on_rigid_plane() {
             .unwrap();
         let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
         let load = q * a * a + rho * gravity * a * a * h;
-        let force = total_contact_force(&results);
+        let force = total_force(&results);
         assert!(
             (force[2] - load).abs() < 1e-9 * load,
             "{kind:?}: contact force {force} vs load {load}"
@@ -214,11 +208,7 @@ fn block_pressed_on_rigid_plane() {
         let (pmin, pmax) = results.iter().fold((f64::MAX, 0.0f64), |(lo, hi), r| {
             (lo.min(r.pressure), hi.max(r.pressure))
         });
-        let area: f64 = results
-            .iter()
-            .filter(|r| r.pressure > 0.0)
-            .map(|r| r.area)
-            .sum();
+        let area = contact_area(&results);
         eprintln!("{kind:?} g = {gravity}: force {:.6} N (load {load:.6}), pressure {pmin:.1}..{pmax:.1} Pa, area {area:.3e} m², steps {}, augmentations {}", force[2], sol.steps.len(), sol.steps.iter().map(|s| s.augmentations).sum::<usize>());
         if kind == ElementKind::Tet4 {
             assert!((area - a * a).abs() < 1e-12);
@@ -282,7 +272,7 @@ fn paraboloid_on_plane_matches_hertz() {
         .solve(&model, &mut [&mut contact])
         .unwrap();
     let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-    let force = 4.0 * total_contact_force(&results)[2];
+    let force = 4.0 * total_force(&results)[2];
     let e_star = e / (1.0 - nu * nu);
     let a = (3.0 * force * radius / (4.0 * e_star)).cbrt();
     let p0 = 3.0 * force / (2.0 * std::f64::consts::PI * a * a);
@@ -369,7 +359,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
         .solve(&model, &mut [&mut contact])
         .unwrap();
     let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-    let force = total_contact_force(&results);
+    let force = total_force(&results);
     assert!(results.iter().all(|r| r.sticking && !r.slid));
     assert!(
         (force[0] + 0.15 * normal).abs() < 1e-9 * normal
@@ -401,7 +391,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
         .solve(&model, &mut [&mut contact])
         .unwrap();
     let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-    let force = total_contact_force(&results);
+    let force = total_force(&results);
     let base_slide = model.mesh.node_sets["z-"]
         .iter()
         .map(|&n| sol.u[3 * n])
@@ -481,7 +471,7 @@ fn block_on_deformable_block() {
         .iter()
         .map(|&n| sol.reaction[3 * n + 2])
         .sum();
-    let force = total_contact_force(&results);
+    let force = total_force(&results);
     let (pmin, pmax) = results.iter().fold((f64::MAX, 0.0f64), |(lo, hi), r| {
         (lo.min(r.pressure), hi.max(r.pressure))
     });

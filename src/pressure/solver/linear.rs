@@ -70,9 +70,78 @@ impl LinearSolver {
             self.lu = Some(symbolic);
         }
         let symbolic = self.lu.clone().expect("set above");
-        let lu =
-            Lu::try_new_with_symbolic(symbolic, k.as_faer()).map_err(|e| format!("LU: {e:?}"))?;
-        lu.solve_in_place(faer::col::from_slice_mut(b));
-        Ok(())
+        // faer 0.19's sparse LU panics on an exactly zero pivot (lu.rs,
+        // `panic!()`); a singular tangent must become an error instead.
+        let factor = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            Lu::try_new_with_symbolic(symbolic, k.as_faer())
+        }));
+        match factor {
+            Ok(Ok(lu)) => {
+                lu.solve_in_place(faer::col::from_slice_mut(b));
+                Ok(())
+            }
+            Ok(Err(e)) => Err(format!("LU: {e:?}")),
+            Err(_) => Err("LU: zero pivot (singular tangent)".to_owned()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 6 × 6 system over two nodes, `a(p, q)` dense.
+    fn matrix(a: impl Fn(usize, usize) -> f64) -> SparseMatrix {
+        let mut k = SparseMatrix::with_node_groups(2, [&[0usize, 1][..]]);
+        k.add_node_block(&[0, 1], a);
+        k
+    }
+
+    fn residual(k: &SparseMatrix, x: &[f64], b: &[f64]) -> f64 {
+        let mut kx = vec![0.0; 6];
+        k.mul_vec(x, &mut kx);
+        kx.iter()
+            .zip(b)
+            .map(|(p, q)| (p - q).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// SPD → Cholesky; symmetric indefinite → LU fallback; unsymmetric →
+    /// LU; singular → error, never a NaN increment.
+    #[test]
+    fn cholesky_with_lu_fallback() {
+        let b: Vec<f64> = (0..6).map(|i| 1.0 + i as f64).collect();
+        let coupling = |p: usize, q: usize| 0.1 / (1.0 + p as f64 + q as f64);
+        let cases: [(f64, bool, Factorization); 3] = [
+            (4.0, true, Factorization::Cholesky),
+            (-4.0, true, Factorization::Lu),
+            (4.0, false, Factorization::Lu),
+        ];
+        for (diag3, symmetric, expected) in cases {
+            let skew = if symmetric { 0.0 } else { 0.3 };
+            let k = matrix(|p, q| {
+                let d = if p == q {
+                    if p == 3 {
+                        diag3
+                    } else {
+                        2.0 + p as f64
+                    }
+                } else {
+                    0.0
+                };
+                d + coupling(p, q) + if p < q { skew } else { 0.0 }
+            });
+            let mut x = b.clone();
+            let used = LinearSolver::default()
+                .solve(&k, symmetric, &mut x)
+                .unwrap();
+            assert_eq!(used, expected);
+            assert!(residual(&k, &x, &b) < 1e-12);
+        }
+        let singular = matrix(|p, q| if p == q && p != 2 { 1.0 } else { 0.0 });
+        let mut x = b.clone();
+        assert!(LinearSolver::default()
+            .solve(&singular, true, &mut x)
+            .is_err());
     }
 }

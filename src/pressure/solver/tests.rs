@@ -266,7 +266,7 @@ fn cushion_block_benchmark() {
     let sol = solver.solve(&model, &mut [&mut contact]).unwrap();
     let elapsed = start.elapsed().as_secs_f64();
     let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-    let force: f64 = results.iter().map(|r| r.pressure * r.area).sum();
+    let force = -crate::pressure::contact::total_force(&results)[2]; // plate pushes down
     let iterations: usize = sol.steps.iter().map(|s| s.iterations).sum();
     eprintln!(
         "cushion: {} nodes, {} DOF, {} TET10, tangent nnz {}, {} increments ({} cut back), {iterations} Newton iterations, {:.2} s total, {:.3} s per iteration; plate force {force:.1} N ({:.1} kPa mean)",
@@ -276,4 +276,23 @@ fn cushion_block_benchmark() {
     // ν = 0 foam under a frictional plate: uniaxial strain = uniaxial stress.
     let (analytic, _) = hyperfoam_uniaxial_exact(&[SEAT_FOAM], 1.0 - travel / thickness);
     assert!((-force / (size * size) / analytic - 1.0).abs() < 0.01);
+}
+
+/// A node outside every element (as Gmsh may write) is held, not a
+/// singular tangent.
+#[test]
+fn orphan_nodes_are_held() {
+    let mut model = symmetric_block(
+        ElementKind::Tet4,
+        [1, 1, 1],
+        0.01,
+        0.01,
+        Box::new(NeoHookean::from_young_poisson(1e4, 0.3)),
+        0.0,
+    );
+    model.mesh.nodes.push(Vector3::new(1.0, 1.0, 1.0));
+    model.prescribe("z+", 2, -1e-3);
+    assert_eq!(model.orphan_nodes(), vec![8]);
+    let sol = NewtonSolver::default().solve(&model, &mut []).unwrap();
+    assert_eq!(&sol.u[24..], &[0.0; 3]);
 }
