@@ -8,7 +8,7 @@ mod node_to_surface;
 mod tests;
 
 pub use node_to_surface::{
-    contact_area, total_force, ContactSettings, Master, NodeContact, NodeToSurface,
+    contact_area, face_pressures, total_force, ContactSettings, Master, NodeContact, NodeToSurface,
 };
 
 use super::assembly::SparseMatrix;

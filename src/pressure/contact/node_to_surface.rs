@@ -113,6 +113,41 @@ pub fn contact_area(results: &[NodeContact]) -> f64 {
         .sum()
 }
 
+/// `(node, area share)` of every corner of the faces' linear sub-triangles
+/// (a third of the sub-triangle's reference area each).
+fn lumped_shares<'a>(mesh: &'a Mesh, faces: &[Face]) -> impl Iterator<Item = (usize, f64)> + 'a {
+    mesh.surface_triangles(faces)
+        .into_iter()
+        .flat_map(move |t| {
+            let x = t.map(|n| mesh.nodes[n]);
+            let third = (x[1] - x[0]).cross(&(x[2] - x[0])).norm() / 6.0;
+            t.map(|n| (n, third))
+        })
+}
+
+/// Contact pressure of each face (Pa): the nodal pressures averaged with the
+/// face's own area shares, i.e. the normal force its nodes carry on its
+/// behalf per face area. On TET10 faces this removes the alternation of
+/// nodal values between corners (≈ 0) and mid-edge nodes (≈ 4/3 p) that the
+/// quadratic face's consistent load split causes; uniform pressure is
+/// recovered exactly.
+pub fn face_pressures(mesh: &Mesh, faces: &[Face], results: &[NodeContact]) -> Vec<f64> {
+    let pressure: std::collections::HashMap<usize, f64> =
+        results.iter().map(|r| (r.node, r.pressure)).collect();
+    faces
+        .iter()
+        .map(|&f| {
+            let (force, area) = lumped_shares(mesh, &[f]).fold((0.0, 0.0), |(p, a), (n, share)| {
+                (
+                    p + pressure.get(&n).copied().unwrap_or(0.0) * share,
+                    a + share,
+                )
+            });
+            force / area
+        })
+        .collect()
+}
+
 #[derive(Clone, Debug)]
 struct Slave {
     node: usize,
@@ -176,11 +211,8 @@ impl NodeToSurface {
         settings: ContactSettings,
     ) -> Self {
         let mut areas = std::collections::BTreeMap::<usize, f64>::new();
-        for t in mesh.surface_triangles(slave_faces) {
-            let x = t.map(|n| mesh.nodes[n]);
-            let third = (x[1] - x[0]).cross(&(x[2] - x[0])).norm() / 6.0;
-            t.iter()
-                .for_each(|&n| *areas.entry(n).or_default() += third);
+        for (n, share) in lumped_shares(mesh, slave_faces) {
+            *areas.entry(n).or_default() += share;
         }
         let zero = vec![0.0; 3 * mesh.nodes.len()];
         let slaves = areas

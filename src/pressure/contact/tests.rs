@@ -169,8 +169,8 @@ fn neo_hookean_section(e: f64, nu: f64, density: f64) -> Section {
 /// for TET4 (homogeneous state); with gravity the force also carries the
 /// weight. Penetration within the stated gap tolerance. On TET10 faces the
 /// nodal forces follow the quadratic face's consistent split (corners ≈ 0),
-/// so nodal pressures alternate between ≈ 0 and ≈ 4/3 q; only the total is
-/// checked there.
+/// so nodal pressures alternate between ≈ 0 and ≈ 4/3 q; their face
+/// averages are uniform.
 #[test]
 fn block_pressed_on_rigid_plane() {
     let (a, h, q, rho, tol) = (0.02, 0.02, 5e3, 1000.0, 1e-7);
@@ -212,6 +212,14 @@ fn block_pressed_on_rigid_plane() {
         eprintln!("{kind:?} g = {gravity}: force {:.6} N (load {load:.6}), pressure {pmin:.1}..{pmax:.1} Pa, area {area:.3e} m², steps {}, augmentations {}", force[2], sol.steps.len(), sol.steps.iter().map(|s| s.augmentations).sum::<usize>());
         if kind == ElementKind::Tet4 {
             assert!((area - a * a).abs() < 1e-12);
+        }
+        let faces = face_pressures(&model.mesh, &model.mesh.face_sets["z-"], &results);
+        let (fmin, fmax) = faces
+            .iter()
+            .fold((f64::MAX, 0.0f64), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        eprintln!("   face pressures {fmin:.1}..{fmax:.1} Pa");
+        if gravity == 0.0 {
+            assert!((fmin - q).abs() < 1e-3 * q && (fmax - q).abs() < 1e-3 * q);
         }
         if kind == ElementKind::Tet4 && gravity == 0.0 {
             assert!(pmax - pmin < 1e-6 * q && (pmax - q).abs() < 1e-6 * q);
