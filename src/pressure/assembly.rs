@@ -168,10 +168,10 @@ impl Model {
         tangent: Option<&mut SparseMatrix>,
     ) -> Result<(), AssemblyError> {
         force.fill(0.0);
-        let tangent = tangent.map(|k| {
+        let mut tangent = tangent;
+        if let Some(k) = tangent.as_deref_mut() {
             k.fill_zero();
-            k
-        });
+        }
         match self.mesh.kind {
             ElementKind::Tet4 => self.assemble_elements::<4, 12>(
                 tet4_internal_force_and_stiffness,

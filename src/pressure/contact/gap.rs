@@ -31,10 +31,10 @@ pub fn triangle_gap(xs: &Vector3<f64>, x: &[Vector3<f64>; 3]) -> Option<Triangle
     let (a, b) = (x[1] - x[0], x[2] - x[0]);
     let cross = a.cross(&b);
     let area2 = cross.norm();
-    let metric_inv = Matrix2::new(a.dot(&a), a.dot(&b), a.dot(&b), b.dot(&b)).try_inverse()?;
     if area2 <= 0.0 {
         return None;
     }
+    let metric_inv = Matrix2::new(a.dot(&a), a.dot(&b), a.dot(&b), b.dot(&b)).try_inverse()?;
     let n = cross / area2;
     let d = xs - x[0];
     let g = d.dot(&n);
@@ -42,8 +42,8 @@ pub fn triangle_gap(xs: &Vector3<f64>, x: &[Vector3<f64>; 3]) -> Option<Triangle
     let xi = [1.0 - local[0] - local[1], local[0], local[1]];
     let mut grad = SVector::<f64, 12>::zeros();
     grad.fixed_rows_mut::<3>(0).copy_from(&n);
-    for j in 0..3 {
-        grad.fixed_rows_mut::<3>(3 + 3 * j).copy_from(&(-n * xi[j]));
+    for (j, &x) in xi.iter().enumerate() {
+        grad.fixed_rows_mut::<3>(3 + 3 * j).copy_from(&(-n * x));
     }
     // ∂n/∂x_k for k = s, 1, 2, 3.
     let p = Matrix3::identity() - n * n.transpose();
@@ -68,13 +68,13 @@ pub fn triangle_gap(xs: &Vector3<f64>, x: &[Vector3<f64>; 3]) -> Option<Triangle
         })
     };
     let mut hess = SMatrix::<f64, 12, 12>::zeros();
-    for k in 0..4 {
+    for (k, dn_k) in dn.iter().enumerate() {
         let dxi2 = dxi_local(0, k);
         let dxi3 = dxi_local(1, k);
         let dxi = [-(dxi2 + dxi3), dxi2, dxi3];
-        hess.fixed_view_mut::<3, 3>(0, 3 * k).copy_from(&dn[k]);
+        hess.fixed_view_mut::<3, 3>(0, 3 * k).copy_from(dn_k);
         for j in 0..3 {
-            let block = -n * dxi[j].transpose() - dn[k] * xi[j];
+            let block = -n * dxi[j].transpose() - dn_k * xi[j];
             hess.fixed_view_mut::<3, 3>(3 + 3 * j, 3 * k)
                 .copy_from(&block);
         }

@@ -145,7 +145,10 @@ fn entities(text: &str) -> Result<HashMap<(usize, i64), Vec<i64>>, MshError> {
 }
 
 /// Node coordinates in file order and `node tag → index`.
-fn nodes(text: &str) -> Result<(Vec<Vector3<f64>>, HashMap<usize, usize>), MshError> {
+type NodeTable = (Vec<Vector3<f64>>, HashMap<usize, usize>);
+
+/// Reads `$Nodes`.
+fn nodes(text: &str) -> Result<NodeTable, MshError> {
     let mut t = tokens(text, "Nodes")?;
     let (blocks, total): (usize, usize) = (t.next()?, t.next()?);
     t.skip(2)?; // min and max node tag
