@@ -423,6 +423,26 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
     );
 }
 
+/// An upper block `[0, 0.02]² × [0.01, 0.02]` (3 × 3 cells, face sets
+/// `"upper/…"`) on a lower block `[0, 0.02]² × [0, 0.01]` (4 × 4 × 2
+/// cells), neo-Hookean E = 100 kPa with Poisson ratio `nu`, no supports.
+fn stacked_blocks(nu: f64) -> Model {
+    let a = 0.02;
+    let mut mesh = structured_box(Vector3::zeros(), [a, a, 0.01], [4, 4, 2], ElementKind::Tet4);
+    let upper = structured_box(
+        Vector3::new(0.0, 0.0, 0.01),
+        [a, a, 0.01],
+        [3, 3, 1],
+        ElementKind::Tet4,
+    );
+    mesh.append(&upper, "upper/");
+    let sections = vec![
+        neo_hookean_section(1e5, nu, 0.0),
+        neo_hookean_section(1e5, nu, 0.0),
+    ];
+    Model::new(mesh, sections)
+}
+
 /// An upper block (3 × 3 cells) on a lower block of the same footprint
 /// (4 × 4 cells, base fixed in z), non-matching meshes, frictionless,
 /// symmetry planes x = 0 and y = 0 for both, top pressure q: the contact
@@ -435,23 +455,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
 #[test]
 fn block_on_deformable_block() {
     let (a, q, tol) = (0.02, 5e3, 1e-7);
-    let mut mesh = structured_box(Vector3::zeros(), [a, a, 0.01], [4, 4, 2], ElementKind::Tet4);
-    mesh.append(
-        &structured_box(
-            Vector3::new(0.0, 0.0, 0.01),
-            [a, a, 0.01],
-            [3, 3, 1],
-            ElementKind::Tet4,
-        ),
-        "upper/",
-    );
-    let mut model = Model::new(
-        mesh,
-        vec![
-            neo_hookean_section(1e5, 0.3, 0.0),
-            neo_hookean_section(1e5, 0.3, 0.0),
-        ],
-    );
+    let mut model = stacked_blocks(0.3);
     for prefix in ["", "upper/"] {
         model.prescribe(&format!("{prefix}x-"), 0, 0.0);
         model.prescribe(&format!("{prefix}y-"), 1, 0.0);
@@ -488,4 +492,57 @@ fn block_on_deformable_block() {
     assert!((force[2] - load).abs() < 1e-8 * load && (base - load).abs() < 1e-8 * load);
     assert!(max_pen <= tol * (1.0 + 1e-9));
     assert!(pmin > 0.7 * q && pmax < 1.3 * q);
+}
+
+/// Friction against a deformable master: the stacked blocks with the lower
+/// base clamped, ν = 0, the upper block on the y = 0 symmetry plane, μ = 0.3.
+///
+/// Stick: top pressure q and top shear 0.08 q, the upper block otherwise
+/// held only by friction: all nodes stick and friction carries the shear
+/// (the tipping moment, ±0.24 q, and the non-matching-mesh scatter, ±25 %,
+/// leave μp > 0.16 q everywhere).
+///
+/// Slip: the upper top moved by (2, 0, −0.5) mm, so it can neither tilt
+/// nor follow the lower block (which shears by only ≈ μN h/(G A)): all
+/// nodes slide with shear traction μ p.
+#[test]
+fn friction_on_deformable_master() {
+    let (a, q) = (0.02, 5e3);
+    for slip in [false, true] {
+        let mut model = stacked_blocks(0.0);
+        for c in 0..3 {
+            model.prescribe("z-", c, 0.0);
+        }
+        model.prescribe("upper/y-", 1, 0.0);
+        if slip {
+            model.prescribe("upper/z+", 0, 2e-3);
+            model.prescribe("upper/z+", 2, -0.5e-3);
+        } else {
+            model.apply_traction("upper/z+", Vector3::new(0.08 * q, 0.0, -q));
+        }
+        let master = Master::surface(&model.mesh, &model.mesh.face_sets["z+"]);
+        let slaves = &model.mesh.face_sets["upper/z-"];
+        let mut contact =
+            NodeToSurface::new(&model.mesh, slaves, master, ContactSettings::new(1e8, 1e-7));
+        let sol = NewtonSolver::default()
+            .solve(&model, &mut [&mut contact])
+            .unwrap();
+        let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+        let force = total_force(&results);
+        let iterations: usize = sol.steps.iter().map(|s| s.iterations).sum();
+        eprintln!("deformable master, slip {slip}: friction {:.6} N, normal {:.6} N, {} increments, {iterations} iterations", -force[0], force[2], sol.steps.len());
+        if slip {
+            // The master surface tilts as the lower block shears, so compare
+            // magnitudes: sliding means |t| = μ p at every node.
+            let shear: f64 = results.iter().map(|r| r.shear.norm() * r.area).sum();
+            let pressure: f64 = results.iter().map(|r| r.pressure * r.area).sum();
+            eprintln!("   Σ|t|A = {shear:.6} N, μ Σ pA = {:.6} N", 0.3 * pressure);
+            assert!(results.iter().all(|r| r.slid));
+            assert!((shear - 0.3 * pressure).abs() < 1e-9 * pressure);
+        } else {
+            assert!(results.iter().all(|r| r.sticking && !r.slid));
+            assert!((force[2] - q * a * a).abs() < 1e-6 * q * a * a);
+            assert!((force[0] + 0.08 * q * a * a).abs() < 1e-6 * q * a * a);
+        }
+    }
 }
