@@ -13,11 +13,11 @@ pub use sparse::SparseMatrix;
 
 use super::element::{
     tet10_internal_force_and_stiffness, tet10_nodal_volumes, tet4_internal_force_and_stiffness,
-    tet4_nodal_volumes, ElementError,
+    tet4_nodal_volumes, ElementError, Kernel,
 };
 use super::material::Material;
 use super::mesh::{ElementKind, Mesh};
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::Vector3;
 use std::fmt;
 
 /// Material and mass density of one mesh region.
@@ -55,14 +55,6 @@ pub struct Model {
     /// `(dof, displacement m)` at `λ = 1`.
     pub dirichlet: Vec<(usize, f64)>,
 }
-
-/// Kernel signature shared by TET4 and TET10.
-type Kernel<const N: usize, const D: usize> =
-    fn(
-        &[Vector3<f64>; N],
-        &[Vector3<f64>; N],
-        &dyn Material,
-    ) -> Result<(SVector<f64, D>, SMatrix<f64, D, D>), ElementError>;
 
 impl Model {
     /// Model without loads or constraints.

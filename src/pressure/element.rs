@@ -16,8 +16,6 @@
 
 mod shape;
 #[cfg(test)]
-mod test_mesh;
-#[cfg(test)]
 mod tests;
 
 pub use shape::{Shape, Tet10, Tet4, TET10_EDGES};
@@ -57,6 +55,14 @@ impl fmt::Display for ElementError {
 }
 
 impl std::error::Error for ElementError {}
+
+/// Signature of the TET4 and TET10 internal-force-and-stiffness kernels.
+pub type Kernel<const N: usize, const D: usize> =
+    fn(
+        &[Vector3<f64>; N],
+        &[Vector3<f64>; N],
+        &dyn Material,
+    ) -> Result<(SVector<f64, D>, SMatrix<f64, D, D>), ElementError>;
 
 /// Internal force and tangent stiffness of a TET4 element.
 pub fn tet4_internal_force_and_stiffness(

@@ -11,8 +11,6 @@ pub mod quality;
 mod structured;
 
 pub use gmsh::{read_msh, MshError};
-#[cfg(test)]
-pub(crate) use structured::kuhn_tets;
 pub use structured::structured_box;
 
 use super::element::TET10_EDGES;

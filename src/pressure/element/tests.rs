@@ -1,18 +1,18 @@
 //! Element verification: tangent and force by central differences, rigid
 //! rotation, patch test, homogeneous uniaxial compression vs analytic.
 
-use super::test_mesh::{
-    assemble, corners_only, cube_tet10, distort, solve_displacement_controlled, Kernel, Mesh,
-};
 use super::*;
+use crate::pressure::assembly::{Model, Section};
 use crate::pressure::material::{
     cauchy_stress, CompressibleMooneyRivlin, DecoupledMooneyRivlin, Hyperfoam, HyperfoamTerm,
     LinearElastic, NeoHookean, StVenantKirchhoff, SKIN_E, SKIN_NU,
 };
+use crate::pressure::mesh::{structured_box, ElementKind, Mesh};
+use crate::pressure::solver::NewtonSolver;
 use crate::pressure::test_util::{
     bisect, hyperfoam_uniaxial_exact, neo_hookean_uniaxial, random_rotation, Rng,
 };
-use nalgebra::{DVector, Rotation3};
+use nalgebra::Rotation3;
 
 /// Element edge length scale (m).
 const SIZE: f64 = 0.02;
@@ -230,49 +230,106 @@ fn on_boundary(x: &Vector3<f64>, size: f64) -> bool {
         .any(|&c| c.abs() < 1e-12 || (c - size).abs() < 1e-12)
 }
 
-/// Gauss-point Cauchy stresses of one element.
-type StressFn<const N: usize> =
-    fn(&[Vector3<f64>; N], &[Vector3<f64>; N], &dyn Material) -> Vec<Matrix3<f64>>;
+/// Cube `[0, size]³` of `n³` cells with its interior corner nodes moved by a
+/// smooth function of position (so TET4 and TET10 meshes are distorted
+/// alike) and TET10 mid-edge nodes recentred on their straight edges.
+fn distorted_cube(kind: ElementKind, n: usize, size: f64) -> Mesh {
+    let mut mesh = structured_box(Vector3::zeros(), [size; 3], [n; 3], kind);
+    let amplitude = 0.1 * size / n as f64;
+    let shift = |x: &Vector3<f64>| {
+        let s = x / size;
+        Vector3::new(
+            (7.1 * s[0] + 1.3 * s[1] + 0.4).sin(),
+            (5.3 * s[1] + 2.9 * s[2] + 1.1).sin(),
+            (6.7 * s[2] + 3.1 * s[0] + 2.3).sin(),
+        ) * amplitude
+    };
+    let mut corners: Vec<usize> = (0..mesh.element_count())
+        .flat_map(|e| mesh.element(e)[..4].to_vec())
+        .collect();
+    corners.sort_unstable();
+    corners.dedup();
+    for c in corners {
+        if !on_boundary(&mesh.nodes[c], size) {
+            let moved = mesh.nodes[c] + shift(&mesh.nodes[c]);
+            mesh.nodes[c] = moved;
+        }
+    }
+    if kind == ElementKind::Tet10 {
+        for e in 0..mesh.element_count() {
+            let conn = mesh.element(e).to_vec();
+            for (k, &(p, q)) in TET10_EDGES.iter().enumerate() {
+                mesh.nodes[conn[4 + k]] = (mesh.nodes[conn[p]] + mesh.nodes[conn[q]]) * 0.5;
+            }
+        }
+    }
+    mesh
+}
+
+/// Gauss-point Cauchy stresses of element `e`.
+fn element_stresses(
+    mesh: &Mesh,
+    e: usize,
+    u: &[Vector3<f64>],
+    mat: &dyn Material,
+) -> Vec<Matrix3<f64>> {
+    let conn = mesh.element(e);
+    let x: Vec<Vector3<f64>> = conn.iter().map(|&n| mesh.nodes[n]).collect();
+    let ue: Vec<Vector3<f64>> = conn.iter().map(|&n| u[n]).collect();
+    match mesh.kind {
+        ElementKind::Tet4 => {
+            tet4_cauchy_stress(&x[..].try_into().unwrap(), &ue[..].try_into().unwrap(), mat)
+                .unwrap()
+                .to_vec()
+        }
+        ElementKind::Tet10 => {
+            tet10_cauchy_stress(&x[..].try_into().unwrap(), &ue[..].try_into().unwrap(), mat)
+                .unwrap()
+                .to_vec()
+        }
+    }
+}
 
 /// Patch test on a distorted mesh of the cube `[0, size]³` (boundary nodes
 /// undistorted) under the affine
 /// displacement `u = (F0 − I) X`. Returns the relative errors of the interior
 /// nodal residual, of `Σ_a f_a ⊗ X_a = P V0`, and of the Gauss-point stresses.
-fn patch_test<const N: usize, const D: usize>(
-    mesh: &Mesh<N>,
-    kernel: Kernel<N, D>,
-    stresses: StressFn<N>,
-    size: f64,
-    mat: &dyn Material,
-) -> (f64, f64, f64) {
+fn patch_test(mesh: Mesh, size: f64, mat: Box<dyn Material>) -> (f64, f64, f64) {
     let f0 = Matrix3::new(0.8, 0.15, 0.05, 0.0, 0.9, 0.2, 0.1, 0.0, 1.1);
-    let affine = |x: &Vector3<f64>| (f0 - Matrix3::identity()) * x;
-    let u = DVector::from_iterator(
-        3 * mesh.nodes.len(),
-        mesh.nodes.iter().flat_map(|x| affine(x).data.0[0]),
-    );
-    let (f, _) = assemble(mesh, kernel, &u, mat).unwrap();
-    let nodal = |n: usize| Vector3::new(f[3 * n], f[3 * n + 1], f[3 * n + 2]);
-    let interior_residual = (0..mesh.nodes.len())
-        .filter(|&n| !on_boundary(&mesh.nodes[n], size))
-        .map(|n| nodal(n).norm())
-        .fold(0.0, f64::max)
-        / f.amax();
+    let affine: Vec<Vector3<f64>> = mesh
+        .nodes
+        .iter()
+        .map(|x| (f0 - Matrix3::identity()) * x)
+        .collect();
+    let u: Vec<f64> = affine.iter().flat_map(|v| [v[0], v[1], v[2]]).collect();
     let p_v0 = mat
         .kinematics()
         .first_piola(&f0, &mat.stress_and_tangent(&f0).0)
         * size.powi(3);
-    let moment = (0..mesh.nodes.len()).fold(Matrix3::zeros(), |m, n| {
-        m + nodal(n) * mesh.nodes[n].transpose()
-    });
-    let sigma = cauchy_stress(mat, &f0);
-    let stress_error = (0..mesh.elements.len())
-        .flat_map(|e| {
-            let xe = mesh.element_nodes(e, &mesh.nodes);
-            stresses(&xe, &xe.map(|x| affine(&x)), mat)
-        })
+    let sigma = cauchy_stress(mat.as_ref(), &f0);
+    let stress_error = (0..mesh.element_count())
+        .flat_map(|e| element_stresses(&mesh, e, &affine, mat.as_ref()))
         .map(|s| (s - sigma).norm() / sigma.norm())
         .fold(0.0, f64::max);
+    let model = Model::new(
+        mesh,
+        vec![Section {
+            material: mat,
+            density: 0.0,
+        }],
+    );
+    let mut f = vec![0.0; u.len()];
+    model.internal_force(&u, &mut f, None).unwrap();
+    let nodes = &model.mesh.nodes;
+    let nodal = |n: usize| Vector3::new(f[3 * n], f[3 * n + 1], f[3 * n + 2]);
+    let f_max = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let interior_residual = (0..nodes.len())
+        .filter(|&n| !on_boundary(&nodes[n], size))
+        .map(|n| nodal(n).norm())
+        .fold(0.0, f64::max)
+        / f_max;
+    let moment =
+        (0..nodes.len()).fold(Matrix3::zeros(), |m, n| m + nodal(n) * nodes[n].transpose());
     (
         interior_residual,
         (moment - p_v0).norm() / p_v0.norm(),
@@ -283,25 +340,16 @@ fn patch_test<const N: usize, const D: usize>(
 #[test]
 fn patch_test_reproduces_uniform_stress() {
     let size = 0.1;
-    let mut mesh = cube_tet10(3, size);
-    let interior: Vec<bool> = mesh.nodes.iter().map(|x| !on_boundary(x, size)).collect();
-    let mut rng = Rng::new(37);
-    distort(&mut mesh, |n| {
-        if interior[n] {
-            rng.vector(0.01)
-        } else {
-            Vector3::zeros()
-        }
-    });
-    let mesh4 = corners_only(&mesh);
-    let mat = CompressibleMooneyRivlin::thesis_soft_tissue();
-    let foam = Hyperfoam::seat_foam_default();
-    let cases: [(&str, &dyn Material); 2] = [("thesis MR", &mat), ("hyperfoam", &foam)];
+    type Factory = fn() -> Box<dyn Material>;
+    let cases: [(&str, Factory); 2] = [
+        ("thesis MR", || {
+            Box::new(CompressibleMooneyRivlin::thesis_soft_tissue())
+        }),
+        ("hyperfoam", || Box::new(Hyperfoam::seat_foam_default())),
+    ];
     for (name, m) in cases {
-        let s10: StressFn<10> = |x, u, m| tet10_cauchy_stress(x, u, m).unwrap().to_vec();
-        let s4: StressFn<4> = |x, u, m| tet4_cauchy_stress(x, u, m).unwrap().to_vec();
-        let (r10, m10, s10) = patch_test(&mesh, tet10_internal_force_and_stiffness, s10, size, m);
-        let (r4, m4, s4) = patch_test(&mesh4, tet4_internal_force_and_stiffness, s4, size, m);
+        let (r10, m10, s10) = patch_test(distorted_cube(ElementKind::Tet10, 3, size), size, m());
+        let (r4, m4, s4) = patch_test(distorted_cube(ElementKind::Tet4, 3, size), size, m());
         println!("patch {name}: TET10 residual {r10:.1e} moment {m10:.1e} stress {s10:.1e}; TET4 {r4:.1e} {m4:.1e} {s4:.1e}");
         for e in [r10, m10, s10, r4, m4, s4] {
             assert!(e < 1e-10, "{name}: patch test error {e:e}");
@@ -309,37 +357,34 @@ fn patch_test_reproduces_uniform_stress() {
     }
 }
 
-/// Uniaxial compression of a cube with symmetry supports; returns the
-/// nominal axial stress (top reaction / A0) and the lateral stretch.
-fn uniaxial<const N: usize, const D: usize>(
-    mesh: &Mesh<N>,
-    kernel: Kernel<N, D>,
-    mat: &dyn Material,
-    size: f64,
-    stretch: f64,
-) -> (f64, f64) {
-    let mut bc = Vec::new();
-    for (n, x) in mesh.nodes.iter().enumerate() {
-        for d in 0..3 {
-            if x[d].abs() < 1e-12 {
-                bc.push((3 * n + d, 0.0));
-            }
-        }
-        if (x[2] - size).abs() < 1e-12 {
-            bc.push((3 * n + 2, (stretch - 1.0) * size));
-        }
-    }
-    let (u, f) = solve_displacement_controlled(mesh, kernel, mat, &bc, 4);
-    let top: f64 = (0..mesh.nodes.len())
-        .filter(|&n| (mesh.nodes[n][2] - size).abs() < 1e-12)
-        .map(|n| f[3 * n + 2])
+/// Uniaxial compression of the cube `[0, size]³` (2³ cells) with symmetry
+/// supports, solved by the sparse Newton solver; returns the nominal axial
+/// stress (top reaction / A0) and the lateral stretch.
+fn uniaxial(kind: ElementKind, mat: Box<dyn Material>, size: f64, stretch: f64) -> (f64, f64) {
+    let mesh = structured_box(Vector3::zeros(), [size; 3], [2; 3], kind);
+    let mut model = Model::new(
+        mesh,
+        vec![Section {
+            material: mat,
+            density: 0.0,
+        }],
+    );
+    model.prescribe("x-", 0, 0.0);
+    model.prescribe("y-", 1, 0.0);
+    model.prescribe("z-", 2, 0.0);
+    model.prescribe("z+", 2, (stretch - 1.0) * size);
+    let sol = NewtonSolver::default().solve(&model, &mut []).unwrap();
+    let top: f64 = model.mesh.node_sets["z+"]
+        .iter()
+        .map(|&n| sol.reaction[3 * n + 2])
         .sum();
-    let corner = mesh
+    let corner = model
+        .mesh
         .nodes
         .iter()
         .position(|x| (x - Vector3::new(size, size, size)).norm() < 1e-12)
         .unwrap();
-    (top / (size * size), 1.0 + u[3 * corner] / size)
+    (top / (size * size), 1.0 + sol.u[3 * corner] / size)
 }
 
 #[test]
@@ -347,21 +392,8 @@ fn uniaxial_compression_matches_analytic_neo_hookean() {
     let (size, stretch) = (0.1, 0.6);
     let mat = NeoHookean::from_young_poisson(3.0e4, 0.3);
     let (p_exact, a) = neo_hookean_uniaxial(mat.mu, mat.lambda, stretch);
-    let mesh = cube_tet10(2, size);
-    let (p10, a10) = uniaxial::<10, 30>(
-        &mesh,
-        tet10_internal_force_and_stiffness,
-        &mat,
-        size,
-        stretch,
-    );
-    let (p4, a4) = uniaxial::<4, 12>(
-        &corners_only(&mesh),
-        tet4_internal_force_and_stiffness,
-        &mat,
-        size,
-        stretch,
-    );
+    let (p10, a10) = uniaxial(ElementKind::Tet10, Box::new(mat), size, stretch);
+    let (p4, a4) = uniaxial(ElementKind::Tet4, Box::new(mat), size, stretch);
     println!("uniaxial NH: P exact {p_exact:.6} Pa, TET10 {p10:.6}, TET4 {p4:.6}; lateral {a:.9} / {a10:.9} / {a4:.9}");
     for (p, lat) in [(p10, a10), (p4, a4)] {
         assert!(
@@ -397,13 +429,7 @@ fn uniaxial_compression_matches_analytic_hyperfoam() {
     for (terms, stretch) in cases {
         let (p_exact, lat_exact) = hyperfoam_uniaxial_exact(&terms, stretch);
         let foam = Hyperfoam::new(terms);
-        let (p10, a10) = uniaxial::<10, 30>(
-            &cube_tet10(2, size),
-            tet10_internal_force_and_stiffness,
-            &foam,
-            size,
-            stretch,
-        );
+        let (p10, a10) = uniaxial(ElementKind::Tet10, Box::new(foam), size, stretch);
         println!("uniaxial hyperfoam: P exact {p_exact:.6} Pa, TET10 {p10:.6}; lateral {lat_exact:.9} / {a10:.9}");
         assert!(
             (p10 - p_exact).abs() < 1e-8 * p_exact.abs(),
@@ -426,13 +452,7 @@ fn uniaxial_compression_nearly_incompressible_thesis_tissue() {
         * mat
             .stress_and_tangent(&Matrix3::from_diagonal(&Vector3::new(a, a, stretch)))
             .0[(2, 2)];
-    let (p10, a10) = uniaxial::<10, 30>(
-        &cube_tet10(2, size),
-        tet10_internal_force_and_stiffness,
-        &mat,
-        size,
-        stretch,
-    );
+    let (p10, a10) = uniaxial(ElementKind::Tet10, Box::new(mat), size, stretch);
     let j = a * a * stretch;
     println!("uniaxial thesis MR: P exact {p_exact:.6} Pa, TET10 {p10:.6}; lateral {a:.9} / {a10:.9}; J = {j:.5}");
     assert!(

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 /// Corner offsets (in units of `step`) of the six Kuhn tetrahedra of the cell
 /// whose lowest corner is `base`, positively oriented.
-pub(crate) fn kuhn_tets(base: [usize; 3], step: usize) -> [[[usize; 3]; 4]; 6] {
+fn kuhn_tets(base: [usize; 3], step: usize) -> [[[usize; 3]; 4]; 6] {
     const PERMS: [[usize; 3]; 6] = [
         [0, 1, 2],
         [0, 2, 1],

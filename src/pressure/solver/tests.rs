@@ -182,18 +182,17 @@ fn self_weight_reaction_equals_weight_and_settlement_matches() {
     assert!((top / settlement - 1.0).abs() < 0.01);
 }
 
+/// One TET4 cell of 10 mm of a soft neo-Hookean solid on symmetry planes.
+fn one_cell_block() -> Model {
+    let material = Box::new(NeoHookean::from_young_poisson(1e4, 0.3));
+    symmetric_block(ElementKind::Tet4, [1, 1, 1], 0.01, 0.01, material, 0.0)
+}
+
 /// Pressing a block to −150 % of its height cannot succeed: the solver
 /// reports the failure (inverted elements) instead of panicking.
 #[test]
 fn impossible_compression_is_an_error_not_a_panic() {
-    let mut model = symmetric_block(
-        ElementKind::Tet4,
-        [1, 1, 1],
-        0.01,
-        0.01,
-        Box::new(NeoHookean::from_young_poisson(1e4, 0.3)),
-        0.0,
-    );
+    let mut model = one_cell_block();
     model.prescribe("z+", 2, -0.015);
     let err = NewtonSolver::new(SolverOptions {
         min_step: 1e-3,
@@ -282,14 +281,7 @@ fn cushion_block_benchmark() {
 /// singular tangent.
 #[test]
 fn orphan_nodes_are_held() {
-    let mut model = symmetric_block(
-        ElementKind::Tet4,
-        [1, 1, 1],
-        0.01,
-        0.01,
-        Box::new(NeoHookean::from_young_poisson(1e4, 0.3)),
-        0.0,
-    );
+    let mut model = one_cell_block();
     model.mesh.nodes.push(Vector3::new(1.0, 1.0, 1.0));
     model.prescribe("z+", 2, -1e-3);
     assert_eq!(model.orphan_nodes(), vec![8]);
