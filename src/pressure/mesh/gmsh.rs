@@ -310,7 +310,7 @@ fn build_mesh(
             let name = group_name(names, b.dim, tag);
             let set = mesh.node_sets.entry(name.clone()).or_default();
             set.extend(b.connectivity.iter().flatten());
-            if b.dim == 2 {
+            if b.dim == 2 && matches!(b.element_type, 2 | 9) {
                 let face_set = mesh.face_sets.entry(name).or_default();
                 for tri in &b.connectivity {
                     let key = sorted_corners([tri[0], tri[1], tri[2]]);

@@ -236,4 +236,12 @@ fn msh_import_rejects_bad_input() {
     assert!(read_msh(&binary).is_err());
     let truncated = &CUBE_MSH[..CUBE_MSH.find("7 101").unwrap()];
     assert!(read_msh(truncated).is_err());
+    // Line elements on a physical surface give nodes but no faces (no panic).
+    let lines = CUBE_MSH.replace(
+        "2 1 2 2\n1 101 102 104\n2 101 104 103\n",
+        "2 1 1 2\n1 101 102\n2 101 104\n",
+    );
+    let mesh = read_msh(&lines).unwrap();
+    assert_eq!(mesh.node_sets["seat surface"], vec![0, 1, 3]);
+    assert!(!mesh.face_sets.contains_key("seat surface"));
 }
