@@ -11,9 +11,13 @@
 //! `|t_trial| ≤ μ p`, else `t = μ p t_trial/|t_trial|`. `Δs` is the relative
 //! tangential displacement since the last converged increment, `P = I − n⊗n`.
 //!
-//! Small sliding: each slave node keeps the master triangle found at set-up
-//! (closest projection in the reference configuration); its projection
-//! point may drift within and somewhat beyond that triangle.
+//! Small sliding: each slave node is paired with the master triangle of its
+//! closest projection in the reference configuration. Within an increment
+//! the pair is fixed (the projection may drift somewhat beyond the
+//! triangle); after each converged increment the node moves on to the
+//! triangle it projects into among the first one's neighbours (triangles
+//! sharing a node with it, all in the sparsity pattern from the start).
+//! Sliding further than that ring is not followed.
 //!
 //! Tangent: the normal part is exact (gap Hessian included); the friction
 //! part is exact for a rigid plane and, for a deformable master, omits the
@@ -154,6 +158,9 @@ struct Slave {
     area: f64,
     /// Master triangle (surface master only).
     segment: usize,
+    /// Triangles the node may move on to: the first one and those sharing a
+    /// node with it (their nodes are in the sparsity pattern).
+    candidates: Vec<usize>,
     multiplier: f64,
     committed_multiplier: f64,
     /// Tangential traction at the last converged increment (Pa).
@@ -215,13 +222,20 @@ impl NodeToSurface {
             *areas.entry(n).or_default() += share;
         }
         let zero = vec![0.0; 3 * mesh.nodes.len()];
+        let rings = match &master {
+            Master::RigidPlane { .. } => Vec::new(),
+            Master::Surface { triangles } => triangle_rings(triangles, mesh.nodes.len()),
+        };
+        let position = |n: usize| mesh.nodes[n];
         let slaves = areas
             .into_iter()
             .filter_map(|(node, area)| {
-                let (segment, xi) = match &master {
-                    Master::RigidPlane { .. } => (0, [1.0, 0.0, 0.0]),
+                let (segment, xi, candidates) = match &master {
+                    Master::RigidPlane { .. } => (0, [1.0, 0.0, 0.0], Vec::new()),
                     Master::Surface { triangles } => {
-                        closest_triangle(&mesh.nodes, triangles, node)?
+                        let (k, xi) =
+                            closest_triangle(&position, triangles, 0..triangles.len(), node)?;
+                        (k, xi, rings[k].clone())
                     }
                 };
                 let anchor =
@@ -230,6 +244,7 @@ impl NodeToSurface {
                     node,
                     area,
                     segment,
+                    candidates,
                     multiplier: 0.0,
                     committed_multiplier: 0.0,
                     traction: Vector3::zeros(),
@@ -407,17 +422,17 @@ fn relative_position(
 /// Triangle (not containing `node`) with the smallest `|g|` among those
 /// whose projection of `node` lies inside (2 % barycentric margin).
 fn closest_triangle(
-    x0: &[Vector3<f64>],
+    position: &dyn Fn(usize) -> Vector3<f64>,
     triangles: &[[usize; 3]],
+    candidates: impl Iterator<Item = usize>,
     node: usize,
 ) -> Option<(usize, [f64; 3])> {
     let margin = -0.02;
-    triangles
-        .iter()
-        .enumerate()
+    candidates
+        .map(|k| (k, triangles[k]))
         .filter(|(_, t)| !t.contains(&node))
         .filter_map(|(k, t)| {
-            let gap = triangle_gap(&x0[node], &t.map(|n| x0[n]))?;
+            let gap = triangle_gap(&position(node), &t.map(position))?;
             gap.xi
                 .iter()
                 .all(|&x| x >= margin)
@@ -425,6 +440,23 @@ fn closest_triangle(
         })
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(k, xi, _)| (k, xi))
+}
+
+/// For every triangle, itself and the triangles sharing a node with it.
+fn triangle_rings(triangles: &[[usize; 3]], nodes: usize) -> Vec<Vec<usize>> {
+    let mut at_node: Vec<Vec<usize>> = vec![Vec::new(); nodes];
+    for (k, t) in triangles.iter().enumerate() {
+        t.iter().for_each(|&n| at_node[n].push(k));
+    }
+    triangles
+        .iter()
+        .map(|t| {
+            let mut ring: Vec<usize> = t.iter().flat_map(|&n| at_node[n].iter().copied()).collect();
+            ring.sort_unstable();
+            ring.dedup();
+            ring
+        })
+        .collect()
 }
 
 impl ContactInterface for NodeToSurface {
@@ -435,8 +467,11 @@ impl ContactInterface for NodeToSurface {
                 .slaves
                 .iter()
                 .map(|s| {
-                    let t = triangles[s.segment];
-                    vec![s.node, t[0], t[1], t[2]]
+                    let ring = s.candidates.iter().flat_map(|&k| triangles[k]);
+                    let mut group: Vec<usize> = std::iter::once(s.node).chain(ring).collect();
+                    group.sort_unstable();
+                    group.dedup();
+                    group
                 })
                 .collect(),
         }
@@ -498,11 +533,20 @@ impl ContactInterface for NodeToSurface {
                 None => (Vector3::zeros(), s.xi, false),
             })
             .collect();
+        let position = |n: usize| x0[n] + Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]);
         for (s, (shear, xi, slid)) in self.slaves.iter_mut().zip(states) {
             s.traction = shear;
             s.slid = slid;
             s.xi = xi;
-            s.anchor = relative_position(x0, u, &self.master, s.segment, s.node, &xi, lambda);
+            if let Master::Surface { triangles } = &self.master {
+                // Follow the node onto a neighbouring triangle it now projects into.
+                let moved =
+                    closest_triangle(&position, triangles, s.candidates.iter().copied(), s.node);
+                if let Some((k, xi)) = moved {
+                    (s.segment, s.xi) = (k, xi);
+                }
+            }
+            s.anchor = relative_position(x0, u, &self.master, s.segment, s.node, &s.xi, lambda);
             s.committed_multiplier = s.multiplier;
         }
     }

@@ -546,3 +546,61 @@ fn friction_on_deformable_master() {
         }
     }
 }
+
+/// A slave node that slides from one master triangle onto a tilted
+/// neighbour is re-paired at the next commit: the gap is then measured to
+/// the neighbour's plane. Master: the square (0,0,0), (1,0,0), (1,1,0),
+/// (0,1,0.3) as a flat triangle T0 and a tilted one T1 (plane z = 0.3(y − x)).
+#[test]
+fn sliding_node_moves_on_to_the_neighbouring_triangle() {
+    let mut nodes = vec![
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(1.0, 1.0, 0.0),
+        Vector3::new(0.0, 1.0, 0.3),
+    ];
+    let slave_corner = Vector3::new(0.8, 0.2, 0.05);
+    nodes.extend(
+        [Vector3::zeros(), Vector3::x(), Vector3::y(), Vector3::z()]
+            .map(|d| slave_corner + d * 0.01),
+    );
+    let mesh = Mesh::new(ElementKind::Tet4, nodes, vec![4, 5, 6, 7], "slave");
+    let master = Master::Surface {
+        triangles: vec![[0, 1, 2], [0, 2, 3]],
+    };
+    let settings = ContactSettings {
+        friction: 0.0,
+        ..ContactSettings::new(1e6, 1e-6)
+    };
+    let bottom = [crate::pressure::mesh::Face {
+        element: 0,
+        local: 0,
+    }];
+    let mut contact = NodeToSurface::new(&mesh, &bottom, master, settings);
+    assert_eq!(contact.slave_count(), 3);
+    assert!(contact.couplings().iter().all(|c| c.len() == 5)); // node + both triangles' 4 nodes
+                                                               // Slide the slave by (−0.6, 0.6, 0.12): node 4 lands at (0.2, 0.8, 0.17),
+                                                               // 0.01 below T1 (z = 0.18 there) but 0.17 above T0's plane.
+    let mut u = vec![0.0; 3 * mesh.nodes.len()];
+    for n in 4..8 {
+        u[3 * n..3 * n + 3].copy_from_slice(&[-0.6, 0.6, 0.12]);
+    }
+    let gap_of_node4 = |c: &NodeToSurface| {
+        c.results(&mesh.nodes, &u, 1.0)
+            .iter()
+            .find(|r| r.node == 4)
+            .unwrap()
+            .gap
+    };
+    assert!(
+        (gap_of_node4(&contact) - 0.17).abs() < 1e-12,
+        "still paired with T0"
+    );
+    contact.commit(&mesh.nodes, &u, 1.0);
+    let expected = -0.01 / (1.0f64 + 2.0 * 0.09).sqrt(); // vertical 0.01 along n ∝ (0.3, −0.3, 1)
+    assert!(
+        (gap_of_node4(&contact) - expected).abs() < 1e-12,
+        "gap {}",
+        gap_of_node4(&contact)
+    );
+}
