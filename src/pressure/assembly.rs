@@ -230,13 +230,6 @@ impl Constraints {
         self.fixed[dof]
     }
 
-    /// Writes the prescribed displacements at load factor `lambda` into `u`.
-    pub fn impose(&self, lambda: f64, u: &mut [f64]) {
-        for &(d, v) in &self.values {
-            u[d] = lambda * v;
-        }
-    }
-
     /// Prescribed values at `lambda` minus `u` on the fixed DOFs, 0 elsewhere,
     /// into `d`; `true` if some fixed DOF is not at its value.
     pub fn remaining(&self, lambda: f64, u: &[f64], d: &mut [f64]) -> bool {

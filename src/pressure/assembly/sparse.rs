@@ -109,23 +109,6 @@ impl SparseMatrix {
         }
     }
 
-    /// Largest asymmetry `|A_ij − A_ji|` relative to the largest entry.
-    pub fn relative_asymmetry(&self) -> f64 {
-        let scale = self.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let mut worst = 0.0f64;
-        for col in 0..self.dim() {
-            for p in self.symbolic.col_range(col) {
-                let row = self.symbolic.row_indices()[p];
-                worst = worst.max((self.values[p] - self.get(col, row)).abs());
-            }
-        }
-        if scale > 0.0 {
-            worst / scale
-        } else {
-            0.0
-        }
-    }
-
     pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
         self.symbolic.as_ref()
     }

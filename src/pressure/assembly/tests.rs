@@ -67,7 +67,13 @@ fn global_tangent_matches_central_differences() {
                 kv[d]
             );
         }
-        assert!(k.relative_asymmetry() < 1e-12);
+        let n = k.dim();
+        let scale = (0..n).map(|d| k.get(d, d).abs()).fold(0.0, f64::max);
+        let asymmetry = (0..n)
+            .flat_map(|r| (0..n).map(move |c| (r, c)))
+            .map(|(r, c)| (k.get(r, c) - k.get(c, r)).abs())
+            .fold(0.0, f64::max);
+        assert!(asymmetry < 1e-12 * scale, "asymmetry {asymmetry:e}");
     }
 }
 
@@ -111,7 +117,8 @@ fn constraints_eliminate_rows_and_columns() {
         }
     }
     assert_eq!(k.get(free, free), before.get(free, free));
-    let mut u = vec![0.0; model.dof_count()];
-    c.impose(0.5, &mut u);
-    assert_eq!(u[fixed], -0.5e-3);
+    let mut d = vec![0.0; model.dof_count()];
+    let u = vec![0.0; model.dof_count()];
+    assert!(c.remaining(0.5, &u, &mut d));
+    assert_eq!((d[fixed], d[free]), (-0.5e-3, 0.0));
 }
