@@ -202,4 +202,4 @@ fn tet10_edge_index(p: usize, q: usize) -> usize {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

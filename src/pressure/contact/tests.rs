@@ -604,3 +604,46 @@ fn sliding_node_moves_on_to_the_neighbouring_triangle() {
         gap_of_node4(&contact)
     );
 }
+
+/// Imported mesh end to end: the hand-written MSH cube (two physical
+/// volumes "skin" and "tissue", bottom surface "seat surface"), scaled to
+/// 0.1 m, rests under gravity on a rigid floor with friction only (no
+/// supports): the floor carries the weight of both regions with their own
+/// densities, `g (ρ_skin + ρ_tissue) V/2`.
+#[test]
+fn imported_cube_rests_on_the_floor() {
+    use crate::pressure::material::{CompressibleMooneyRivlin, SKIN_E, SKIN_NU};
+    let mut mesh = crate::pressure::mesh::read_msh(crate::pressure::mesh::tests::CUBE_MSH).unwrap();
+    mesh.nodes.iter_mut().for_each(|x| *x *= 0.1);
+    let (rho_skin, rho_tissue) = (1100.0, 1000.0);
+    let sections = vec![
+        neo_hookean_section(SKIN_E, SKIN_NU, rho_skin),
+        Section {
+            material: Box::new(CompressibleMooneyRivlin::thesis_soft_tissue()),
+            density: rho_tissue,
+        },
+    ];
+    let mut model = Model::new(mesh, sections);
+    model.gravity = Vector3::new(0.0, 0.0, -9.81);
+    let floor = Master::RigidPlane {
+        point: Vector3::zeros(),
+        normal: Vector3::z(),
+        travel: Vector3::zeros(),
+    };
+    let faces = &model.mesh.face_sets["seat surface"];
+    let mut contact =
+        NodeToSurface::new(&model.mesh, faces, floor, ContactSettings::new(1e7, 1e-6));
+    let sol = NewtonSolver::default()
+        .solve(&model, &mut [&mut contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let weight = 9.81 * (rho_skin + rho_tissue) * 0.5 * 1e-3;
+    let force = total_force(&results);
+    eprintln!(
+        "imported cube: floor force {:.6} N, weight {weight:.6} N, contact area {:.4e} m²",
+        force[2],
+        contact_area(&results)
+    );
+    assert!((force[2] - weight).abs() < 1e-8 * weight);
+    assert!(force.xy().norm() < 1e-8 * weight);
+}

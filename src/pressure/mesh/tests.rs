@@ -133,7 +133,7 @@ fn quality_measures_match_closed_forms() {
 
 /// Unit cube as the six Kuhn tetrahedra in two physical volumes, the bottom
 /// face as a physical surface; node tags start at 101.
-const CUBE_MSH: &str = "$MeshFormat
+pub(crate) const CUBE_MSH: &str = "$MeshFormat
 4.1 0 8
 $EndMeshFormat
 $PhysicalNames
