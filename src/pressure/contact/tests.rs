@@ -7,7 +7,7 @@ use super::*;
 use crate::pressure::assembly::{Model, Section};
 use crate::pressure::material::{LinearElastic, NeoHookean};
 use crate::pressure::mesh::{structured_box, ElementKind, Mesh};
-use crate::pressure::solver::{NewtonSolver, SolverOptions};
+use crate::pressure::solver::{NewtonSolver, Solution, SolverOptions};
 use crate::pressure::test_util::Rng;
 use nalgebra::{SMatrix, SVector};
 
@@ -147,6 +147,16 @@ fn contact_tangents_match_central_differences() {
     }
 }
 
+/// Solves `model` with one contact interface; the solution and the
+/// contact state at `λ = 1`.
+fn solve_with(model: &Model, contact: &mut NodeToSurface) -> (Solution, Vec<NodeContact>) {
+    let sol = NewtonSolver::default()
+        .solve(model, &mut [&mut *contact])
+        .unwrap();
+    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    (sol, results)
+}
+
 /// Contact of the face set `"z-"` with the rigid floor `z = 0`.
 fn floor_contact(model: &Model, settings: ContactSettings) -> NodeToSurface {
     let floor = Master::RigidPlane {
@@ -191,10 +201,7 @@ fn block_pressed_on_rigid_plane() {
             ..ContactSettings::new(10.0 * 1e5 / h, tol)
         };
         let mut contact = floor_contact(&model, settings);
-        let sol = NewtonSolver::default()
-            .solve(&model, &mut [&mut contact])
-            .unwrap();
-        let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+        let (sol, results) = solve_with(&model, &mut contact);
         let load = q * a * a + rho * gravity * a * a * h;
         let force = total_force(&results);
         assert!(
@@ -276,10 +283,7 @@ fn paraboloid_on_plane_matches_hertz() {
     };
     let mut contact = floor_contact(&model, settings);
     let start = std::time::Instant::now();
-    let sol = NewtonSolver::default()
-        .solve(&model, &mut [&mut contact])
-        .unwrap();
-    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let (sol, results) = solve_with(&model, &mut contact);
     let force = 4.0 * total_force(&results)[2];
     let e_star = e / (1.0 - nu * nu);
     let a = (3.0 * force * radius / (4.0 * e_star)).cbrt();
@@ -363,10 +367,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
     let (area, mu) = (4e-4, 0.3);
     let normal = FRICTION_Q * area;
     let (model, mut contact) = friction_block(0.15 * FRICTION_Q, None);
-    let sol = NewtonSolver::default()
-        .solve(&model, &mut [&mut contact])
-        .unwrap();
-    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let (sol, results) = solve_with(&model, &mut contact);
     let force = total_force(&results);
     assert!(results.iter().all(|r| r.sticking && !r.slid));
     assert!(
@@ -395,10 +396,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
     );
 
     let (model, mut contact) = friction_block(0.0, Some(1e-3));
-    let sol = NewtonSolver::default()
-        .solve(&model, &mut [&mut contact])
-        .unwrap();
-    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let (sol, results) = solve_with(&model, &mut contact);
     let force = total_force(&results);
     let base_slide = model.mesh.node_sets["z-"]
         .iter()
@@ -474,10 +472,7 @@ fn block_on_deformable_block() {
         settings,
     );
     assert_eq!(contact.slave_count(), 16);
-    let sol = NewtonSolver::default()
-        .solve(&model, &mut [&mut contact])
-        .unwrap();
-    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let (sol, results) = solve_with(&model, &mut contact);
     let load = q * a * a;
     let base: f64 = model.mesh.node_sets["z-"]
         .iter()
@@ -524,10 +519,7 @@ fn friction_on_deformable_master() {
         let slaves = &model.mesh.face_sets["upper/z-"];
         let mut contact =
             NodeToSurface::new(&model.mesh, slaves, master, ContactSettings::new(1e8, 1e-7));
-        let sol = NewtonSolver::default()
-            .solve(&model, &mut [&mut contact])
-            .unwrap();
-        let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+        let (sol, results) = solve_with(&model, &mut contact);
         let force = total_force(&results);
         let iterations: usize = sol.steps.iter().map(|s| s.iterations).sum();
         eprintln!("deformable master, slip {slip}: friction {:.6} N, normal {:.6} N, {} increments, {iterations} iterations", -force[0], force[2], sol.steps.len());
@@ -633,10 +625,7 @@ fn imported_cube_rests_on_the_floor() {
     let faces = &model.mesh.face_sets["seat surface"];
     let mut contact =
         NodeToSurface::new(&model.mesh, faces, floor, ContactSettings::new(1e7, 1e-6));
-    let sol = NewtonSolver::default()
-        .solve(&model, &mut [&mut contact])
-        .unwrap();
-    let results = contact.results(&model.mesh.nodes, &sol.u, 1.0);
+    let (_, results) = solve_with(&model, &mut contact);
     let weight = 9.81 * (rho_skin + rho_tissue) * 0.5 * 1e-3;
     let force = total_force(&results);
     eprintln!(
