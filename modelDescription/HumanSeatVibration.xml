@@ -211,25 +211,46 @@
     <ScalarVariable name="floor.feet.force_z" valueReference="217" description="Vertical force of the feet on the floor, down negative (multibody)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.a_w" valueReference="230" description="ISO 2631-1 Wk-weighted r.m.s. of the vertical pelvis acceleration since the start (thesis 6.2 takes the pelvis as the seat surface)" causality="output" variability="continuous">
+    <ScalarVariable name="comfort.a_w" valueReference="230" description="ISO 2631-1 Wk-weighted r.m.s. of the vertical seat-surface (sit-bar) acceleration since the start" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.running_rms" valueReference="231" description="Running r.m.s. of the Wk-weighted pelvis acceleration, tau = 1 s (ISO 2631-1 6.3.1)" causality="output" variability="continuous">
+    <ScalarVariable name="comfort.running_rms" valueReference="231" description="Running r.m.s. (tau = 1 s, ISO 2631-1 6.3.1) of the Wk-weighted seat-surface (sit-bar) acceleration" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.mtvv" valueReference="232" description="Maximum transient vibration value so far: largest running r.m.s." causality="output" variability="continuous">
+    <ScalarVariable name="comfort.mtvv" valueReference="232" description="Maximum transient vibration value so far (largest running r.m.s.), seat-surface (sit-bar)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.vdv" valueReference="233" description="Vibration dose value so far, (integral of a_w^4)^(1/4)" causality="output" variability="continuous">
+    <ScalarVariable name="comfort.vdv" valueReference="233" description="Vibration dose value so far, (integral of a_w^4)^(1/4), seat-surface (sit-bar)" causality="output" variability="continuous">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.seat_ratio" valueReference="234" description="SEAT value so far: Wb-weighted r.m.s. of pelvis over floor (display in %); 0 while the floor is at rest" causality="output" variability="continuous">
+    <ScalarVariable name="comfort.seat_ratio" valueReference="234" description="SEAT so far: Wb-weighted r.m.s. of the seat-surface (sit-bar) over the floor's (display in %); 0 while the floor rests" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.crest_factor" valueReference="235" description="Crest factor of the Wk-weighted pelvis acceleration so far (0 before any motion)" causality="output" variability="continuous">
+    <ScalarVariable name="comfort.crest_factor" valueReference="235" description="Crest factor of the Wk-weighted seat-surface (sit-bar) acceleration so far (0 before any motion)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.class" valueReference="236" description="Most severe ISO 2631-1 comfort class (thesis Table 6.1) containing comfort.a_w: 0 not uncomfortable ... 5 extremely uncomfortable" causality="output" variability="discrete">
+    <ScalarVariable name="comfort.class" valueReference="236" description="Most severe comfort class of thesis Table 6.1 (ISO 2631-1) containing comfort.a_w: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable" causality="output" variability="discrete">
+      <Integer min="0" max="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.a_w" valueReference="240" description="ISO 2631-1 Wk-weighted r.m.s. of the vertical pelvis acceleration since the start" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.running_rms" valueReference="241" description="Running r.m.s. (tau = 1 s, ISO 2631-1 6.3.1) of the Wk-weighted pelvis acceleration" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.mtvv" valueReference="242" description="Maximum transient vibration value so far (largest running r.m.s.), pelvis" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.vdv" valueReference="243" description="Vibration dose value so far, (integral of a_w^4)^(1/4), pelvis" causality="output" variability="continuous">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.seat_ratio" valueReference="244" description="SEAT so far: Wb-weighted r.m.s. of the pelvis over the floor's (display in %); 0 while the floor rests" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.crest_factor" valueReference="245" description="Crest factor of the Wk-weighted pelvis acceleration so far (0 before any motion)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pelvis.class" valueReference="246" description="Most severe comfort class of thesis Table 6.1 (ISO 2631-1) containing comfort.pelvis.a_w: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable" causality="output" variability="discrete">
       <Integer min="0" max="5"/>
     </ScalarVariable>
     <ScalarVariable name="spine.L5S1.force_x" valueReference="400" description="Anterior (+) / posterior (-) shear force at L5S1 (multibody)" causality="output" variability="continuous">
@@ -512,6 +533,13 @@
       <Unknown index="112" dependencies=""/>
       <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -605,6 +633,13 @@
       <Unknown index="112"/>
       <Unknown index="113"/>
       <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -233,7 +233,8 @@ pub fn comfort_of_variant(fmu: &Fmu, variant: &Variant) -> Result<[f64; 4], Stri
     instance.initialize(0.0, &parameters)?;
     let sweep = Sweep::thesis();
     let signal = |t| sweep.acceleration(t);
-    let names = ["comfort.a_w", "comfort.vdv", "comfort.seat_ratio"];
+    // Thesis 6.2 evaluates the pelvis acceleration.
+    let names = ["comfort.pelvis.a_w", "comfort.pelvis.vdv", "comfort.pelvis.seat_ratio"];
     let record = ShakerTest::new(&signal, sweep.duration_s, &names).run(&instance)?;
     let last = |name| record.column(name).map(|c| c[c.len() - 1]);
     let (a_w, vdv, seat) = (last(names[0])?, last(names[1])?, last(names[2])?);

@@ -36,9 +36,10 @@ pub struct HumanSeatVibration {
     cushion_thickness_m: f64,
     resources: Option<PathBuf>,
     multibody: Option<Box<SeatedVibration>>,
-    /// ISO 2631-1 comfort of the pelvis acceleration so far (thesis 6.2 takes
-    /// the pelvis as the seat surface), sampled at every internal step.
+    /// ISO 2631-1 comfort so far of the seat-surface acceleration (ISO's
+    /// measuring point) and of the pelvis's (thesis 6.2), at every internal step.
     comfort: LiveComfort,
+    pelvis_comfort: LiveComfort,
     elapsed_s: f64,
 }
 
@@ -213,8 +214,38 @@ macro_rules! input {
 /// The table, with the force x / force z / moment of every spinal level appended
 /// (thesis Figure 4.7: +F_x anterior shear, +F_z tension, -F_z compression).
 macro_rules! variable_table {
-    ([$($v:expr),* $(,)?] spine [$(spine!($vr:expr, $i:expr, $level:literal)),* $(,)?]) => {
+    ([$($v:expr),* $(,)?]
+     comfort [$(comfort!($cvr:expr, $prefix:literal, $monitor:ident, $signal:literal)),* $(,)?]
+     spine [$(spine!($vr:expr, $i:expr, $level:literal)),* $(,)?]) => {
         [$($v,)* $(
+            output!($cvr, concat!($prefix, ".a_w"), "m/s2", |m| m.$monitor.monitor.a_w_rms(),
+                concat!("ISO 2631-1 Wk-weighted r.m.s. of the vertical ", $signal, " acceleration since the start")),
+            output!($cvr + 1, concat!($prefix, ".running_rms"), "m/s2", |m| m.$monitor.monitor.running_rms(),
+                concat!("Running r.m.s. (tau = 1 s, ISO 2631-1 6.3.1) of the Wk-weighted ", $signal, " acceleration")),
+            output!($cvr + 2, concat!($prefix, ".mtvv"), "m/s2", |m| m.$monitor.monitor.mtvv(),
+                concat!("Maximum transient vibration value so far (largest running r.m.s.), ", $signal)),
+            output!($cvr + 3, concat!($prefix, ".vdv"), "m/s1.75", |m| m.$monitor.monitor.vdv(),
+                concat!("Vibration dose value so far, (integral of a_w^4)^(1/4), ", $signal)),
+            output!($cvr + 4, concat!($prefix, ".seat_ratio"), "1", |m| m.$monitor.monitor.seat_percent().map_or(0.0, |p| p / 100.0),
+                concat!("SEAT so far: Wb-weighted r.m.s. of the ", $signal, " over the floor's (display in %); 0 while the floor rests")),
+            output!($cvr + 5, concat!($prefix, ".crest_factor"), "1", |m| m.$monitor.monitor.crest_factor().unwrap_or(0.0),
+                concat!("Crest factor of the Wk-weighted ", $signal, " acceleration so far (0 before any motion)")),
+            Variable {
+                name: concat!($prefix, ".class"),
+                value_reference: $cvr + 6,
+                description: concat!("Most severe comfort class of thesis Table 6.1 (ISO 2631-1) containing ", $prefix,
+                    ".a_w: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable"),
+                causality: Causality::Output,
+                variability: Variability::Discrete,
+                initial: None,
+                access: Access::Integer {
+                    get: |m| m.$monitor.monitor.comfort_classes().most_severe().map_or(0, |c| c as i32),
+                    set: None, min: Some(0), max: Some(5), start: None,
+                },
+                source: "",
+                depends_on: Some(&[]),
+            },
+        )* $(
             output!($vr, concat!("spine.", $level, ".force_x"), "N", |m| m.spine($i, 0),
                 concat!("Anterior (+) / posterior (-) shear force at ", $level, " (multibody)")),
             output!($vr + 1, concat!("spine.", $level, ".force_z"), "N", |m| m.spine($i, 1),
@@ -225,7 +256,7 @@ macro_rules! variable_table {
     };
 }
 
-const N_VARIABLES: usize = 17 + 11 + 16 + 7 + 3 * 21;
+const N_VARIABLES: usize = 17 + 11 + 16 + 2 * 7 + 3 * 21;
 
 static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!([
 
@@ -323,25 +354,9 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
     output!(215, "seat.backrest.force_x", "N", |m| m.mb(|s| s.surface_force(1).x), "Fore-aft force of the occupant on the backrest, rearward negative (multibody)"),
     output!(216, "seat.backrest.force_z", "N", |m| m.mb(|s| s.surface_force(1).y), "Vertical force of the occupant on the backrest (multibody)"),
     output!(217, "floor.feet.force_z", "N", |m| m.mb(|s| s.surface_force(2).y), "Vertical force of the feet on the floor, down negative (multibody)"),
-    output!(230, "comfort.a_w", "m/s2", |m| m.comfort.monitor.a_w_rms(),
-        "ISO 2631-1 Wk-weighted r.m.s. of the vertical pelvis acceleration since the start (thesis 6.2 takes the pelvis as the seat surface)"),
-    output!(231, "comfort.running_rms", "m/s2", |m| m.comfort.monitor.running_rms(), "Running r.m.s. of the Wk-weighted pelvis acceleration, tau = 1 s (ISO 2631-1 6.3.1)"),
-    output!(232, "comfort.mtvv", "m/s2", |m| m.comfort.monitor.mtvv(), "Maximum transient vibration value so far: largest running r.m.s."),
-    output!(233, "comfort.vdv", "m/s1.75", |m| m.comfort.monitor.vdv(), "Vibration dose value so far, (integral of a_w^4)^(1/4)"),
-    output!(234, "comfort.seat_ratio", "1", |m| m.comfort.monitor.seat_percent().map_or(0.0, |p| p / 100.0),
-        "SEAT value so far: Wb-weighted r.m.s. of pelvis over floor (display in %); 0 while the floor is at rest"),
-    output!(235, "comfort.crest_factor", "1", |m| m.comfort.monitor.crest_factor().unwrap_or(0.0), "Crest factor of the Wk-weighted pelvis acceleration so far (0 before any motion)"),
-    Variable {
-        name: "comfort.class",
-        value_reference: 236,
-        description: "Most severe ISO 2631-1 comfort class (thesis Table 6.1) containing comfort.a_w: 0 not uncomfortable ... 5 extremely uncomfortable",
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        initial: None,
-        access: Access::Integer { get: |m| m.comfort.monitor.comfort_classes().most_severe().map_or(0, |c| c as i32), set: None, min: Some(0), max: Some(5), start: None },
-        source: "",
-        depends_on: Some(&[]),
-    },
+] comfort [
+    comfort!(230, "comfort", comfort, "seat-surface (sit-bar)"),
+    comfort!(240, "comfort.pelvis", pelvis_comfort, "pelvis"),
 ] spine [
     spine!(400, 0, "L5S1"),
     spine!(403, 1, "L4L5"),
@@ -398,6 +413,7 @@ impl FmuModel for HumanSeatVibration {
             resources: resources.map(Path::to_path_buf),
             multibody: None,
             comfort: LiveComfort::new(),
+            pelvis_comfort: LiveComfort::new(),
             elapsed_s: 0.0,
             occupant_model: OCCUPANT_ANALYTICAL,
             seat_type: SEAT_STANDARD,
@@ -417,6 +433,7 @@ impl FmuModel for HumanSeatVibration {
         self.occupant.state = Default::default();
         self.multibody = None;
         self.comfort = LiveComfort::new();
+        self.pelvis_comfort = LiveComfort::new();
         self.elapsed_s = 0.0;
         if self.occupant_model == OCCUPANT_MULTIBODY {
             let seat = self.seat_data().map_err(ModelError::Error)?;
@@ -441,10 +458,14 @@ impl FmuModel for HumanSeatVibration {
         if let Some(sim) = self.multibody.as_mut() {
             let rate = FloorInput { acc: Vec2::new(rates.rate(VR_FLOOR_ACC_X), rates.rate(VR_FLOOR_ACC_Z)), pitch_acc: rates.rate(VR_FLOOR_PITCH_ACC) };
             sim.step(h, input, rate).map_err(ModelError::Discard)?;
-            self.comfort.sample(start, sim.pelvis_acc_z_at_step_start, input.acc.y);
+            self.comfort.sample(start, sim.seat_surface_acc_z_at_step_start, input.acc.y);
+            self.pelvis_comfort.sample(start, sim.pelvis_acc_z_at_step_start, input.acc.y);
             return Ok(());
         }
-        self.comfort.sample(start, self.occupant.pelvis_acceleration(), self.floor_acc_z);
+        // The analytical occupant has no modelled interface: both follow the pelvis.
+        let pelvis = self.occupant.pelvis_acceleration();
+        self.comfort.sample(start, pelvis, self.floor_acc_z);
+        self.pelvis_comfort.sample(start, pelvis, self.floor_acc_z);
         self.occupant.step(h, self.floor_acc_z, rates.rate(VR_FLOOR_ACC_Z));
         let s = self.occupant.state;
         if !(s.z_m.is_finite() && s.z_dot_m_per_s.is_finite()) {
@@ -462,6 +483,7 @@ impl FmuModel for HumanSeatVibration {
     fn save_state(&self, out: &mut Vec<f64>) {
         out.extend([self.occupant.state.z_m, self.occupant.state.z_dot_m_per_s, self.elapsed_s]);
         self.comfort.save_state(out);
+        self.pelvis_comfort.save_state(out);
         if let Some(sim) = self.multibody() {
             sim.save_state(out);
         }
@@ -476,8 +498,9 @@ impl FmuModel for HumanSeatVibration {
         if !(z.is_finite() && z_dot.is_finite() && elapsed.is_finite() && elapsed >= 0.0) {
             return Err(format!("HumanSeatVibration state holds invalid values ({z}, {z_dot}, t = {elapsed})"));
         }
-        let mut comfort = self.comfort.clone();
+        let (mut comfort, mut pelvis_comfort) = (self.comfort.clone(), self.pelvis_comfort.clone());
         comfort.load_state(input)?;
+        pelvis_comfort.load_state(input)?;
         let rest = input.as_slice();
         match self.multibody.as_mut() {
             Some(sim) => sim.load_state(rest)?,
@@ -488,6 +511,7 @@ impl FmuModel for HumanSeatVibration {
         self.occupant.state.z_m = z;
         self.occupant.state.z_dot_m_per_s = z_dot;
         self.comfort = comfort;
+        self.pelvis_comfort = pelvis_comfort;
         self.elapsed_s = elapsed;
         Ok(())
     }

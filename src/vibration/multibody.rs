@@ -214,7 +214,7 @@ impl System {
         y
     }
 
-    fn kinematics(&self, y: &[f64]) -> Kinematics {
+    pub fn kinematics(&self, y: &[f64]) -> Kinematics {
         let mut k = Kinematics::default();
         self.kinematics_into(y, &mut k);
         k
@@ -344,9 +344,9 @@ impl System {
 
     /// The soft tissue's share of contact point `i`'s penetration rate: its
     /// compliance over the compliance of tissue and seat in series (1 on a rigid seat).
-    pub fn tissue_share(&self, i: usize, y: &[f64], d_max: &[f64]) -> f64 {
+    fn tissue_share_in(&self, k: &Kinematics, i: usize, d_max: &[f64]) -> f64 {
         let c = &self.contacts[i];
-        let (d, s, ..) = self.contact_geometry(&self.kinematics(y), c);
+        let (d, s, ..) = self.contact_geometry(k, c);
         let surface = &self.surfaces[c.surface];
         let Some(zone) = surface.zones.iter().find(|z| z.width_fraction == 1.0 && s >= z.from_m && s <= z.to_m) else { return 1.0 };
         if d <= 0.0 {
@@ -435,19 +435,40 @@ impl System {
     /// Absolute acceleration (floor axes) of the body-local point `local` of body
     /// `b`, given the state and its derivative.
     pub fn point_acceleration(&self, y: &[f64], dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
-        let k = self.kinematics(y);
+        self.point_acceleration_in(&self.kinematics(y), y[2 * self.n_dof() + 1], dy, input, b, local)
+    }
+
+    /// `point_acceleration` from kinematics already found and the floor's pitch rate.
+    pub fn point_acceleration_in(&self, k: &Kinematics, pitch_rate: f64, dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
         let nv = self.n_dof();
-        let pose = k.pose[b];
-        let rho = rotate(pose.angle, local);
-        let p = pose.position + rho;
+        let rho = k.rotation[b].apply(local);
+        let p = k.pose[b].position + rho;
         let (rel_acc, rel_vel) = match self.dof[b] {
             Some(i) => {
-                let (w, alpha) = (y[nv + i + 2], dy[nv + i + 2]);
+                let (w, alpha) = (k.rate[b], dy[nv + i + 2]);
                 (Vec2::new(dy[nv + i], dy[nv + i + 1]) + cross_y(alpha, rho) - w * w * rho, k.velocity[b] + cross_y(w, rho))
             }
             None => (Vec2::zeros(), Vec2::zeros()),
         };
-        rel_acc + self.frame_acceleration(input, y[2 * nv + 1], p, rel_vel)
+        rel_acc + self.frame_acceleration(input, pitch_rate, p, rel_vel)
+    }
+
+    /// Vertical acceleration of the interface between contact point `i`'s tissue
+    /// and the seat (where a sit-bar sits, thesis 3.2).
+    pub fn interface_acceleration_z(&self, k: &Kinematics, pitch_rate: f64, dy: &[f64], input: &FloorInput, i: usize, d_max: &[f64]) -> f64 {
+        let c = &self.contacts[i];
+        let surface = &self.surfaces[c.surface];
+        let skin_at = k.point(c.body, c.point);
+        let skin = self.point_acceleration_in(k, pitch_rate, dy, input, c.body, c.point);
+        let on_seat = match surface.body {
+            Some(b) => self.point_acceleration_in(k, pitch_rate, dy, input, b, k.pose[b].local(skin_at)),
+            None => self.frame_acceleration(input, pitch_rate, skin_at, Vec2::zeros()),
+        };
+        let n = k.surface[c.surface][2];
+        let share = self.tissue_share_in(k, i, d_max);
+        // Along the surface the sit-bar is held by friction; along its normal the
+        // foam's share of the deflection rate carries it with the body.
+        (on_seat + (1.0 - share) * (skin - on_seat).dot(&n) * n).y
     }
 
     /// Frame-axes pose of body `b` at state `y`.
@@ -594,17 +615,19 @@ pub struct Integrator {
     k: [Vec<f64>; 4],
     stage: Vec<f64>,
     pub loads: Loads,
+    /// Kinematics of the state the last step started from.
+    start: Kinematics,
 }
 
 impl Integrator {
     pub fn new(system: &System) -> Integrator {
         let n = system.n_state();
-        Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads() }
+        Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads(), start: Kinematics::default() }
     }
 
-    /// `dy/dt` at the state the last step started from.
-    pub fn first_stage(&self) -> &[f64] {
-        &self.k[0]
+    /// `dy/dt` and kinematics at the state the last step started from.
+    pub fn first_stage(&self) -> (&[f64], &Kinematics) {
+        (&self.k[0], &self.start)
     }
 
     /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`. The
@@ -613,6 +636,7 @@ impl Integrator {
     pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory) {
         let [k1, k2, k3, k4] = &mut self.k;
         system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
+        self.start.clone_from(&self.loads.kinematics);
         system.remember(&self.loads, memory);
         let hysteresis = mode(settling, memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {

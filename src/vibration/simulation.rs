@@ -4,7 +4,7 @@
 
 use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads};
 use super::occupant::{Configuration, SeatedOccupant};
-use super::planar::{rotate, Vec2};
+use super::planar::Vec2;
 use super::seat::SeatData;
 use std::sync::Arc;
 
@@ -23,9 +23,10 @@ pub struct SeatedVibration {
     loads: Loads,
     /// The settled state.
     settled: Vec<f64>,
-    /// Vertical pelvis acceleration at the start of the last step, found by
-    /// its first stage at no extra cost (for comfort metrics per internal step).
+    /// Vertical pelvis and seat-surface accelerations at the start of the last
+    /// step, from its first stage (for comfort metrics per internal step).
     pub pelvis_acc_z_at_step_start: f64,
+    pub seat_surface_acc_z_at_step_start: f64,
     /// Largest static residual force after settling (N).
     pub settling_residual_n: f64,
 }
@@ -49,7 +50,7 @@ impl SeatedVibration {
         let system = &occupant.system;
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
-        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, pelvis_acc_z_at_step_start: 0.0, settling_residual_n };
+        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, pelvis_acc_z_at_step_start: 0.0, seat_surface_acc_z_at_step_start: 0.0, settling_residual_n };
         sim.update_outputs();
         Ok(sim)
     }
@@ -108,6 +109,8 @@ impl SeatedVibration {
         let pitch_rate = self.y[2 * system.n_dof() + 1];
         self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory);
         self.pelvis_acc_z_at_step_start = self.pelvis_acc_z_from(pelvis_state, pitch_rate, &input);
+        let (k1, start) = self.integrator.first_stage();
+        self.seat_surface_acc_z_at_step_start = system.interface_acceleration_z(start, pitch_rate, k1, &input, self.occupant.ischial_tuberosity, &self.memory.d_max);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
@@ -120,7 +123,7 @@ impl SeatedVibration {
     fn pelvis_acc_z_from(&self, [x, z, vx, vz]: [f64; 4], pitch_rate: f64, input: &FloorInput) -> f64 {
         let system = &self.occupant.system;
         let (nv, i) = (system.n_dof(), system.dof_of(self.occupant.pelvis).expect("the pelvis is free"));
-        let k1 = self.integrator.first_stage();
+        let (k1, _) = self.integrator.first_stage();
         let frame = system.frame_acceleration(input, pitch_rate, Vec2::new(x, z), Vec2::new(vx, vz));
         (Vec2::new(k1[nv + i], k1[nv + i + 1]) + frame).y
     }
@@ -164,18 +167,9 @@ impl SeatedVibration {
     /// tissue's share of the penetration rate moves with the seat, the foam's
     /// share with the body.
     pub fn seat_surface_acceleration_z(&self) -> f64 {
-        let o = &self.occupant;
-        let s = &o.system;
-        let c = &s.contacts[o.ischial_tuberosity];
-        let skin = self.acceleration(c.body, c.point);
-        let surface = &s.surfaces[c.surface];
-        let seat_body = surface.body.unwrap_or(o.pelvis);
-        let surface_pose = s.pose(&self.y, seat_body);
-        let skin_at = s.pose(&self.y, c.body).point(c.point);
-        let on_seat = if surface.body.is_some() { self.acceleration(seat_body, surface_pose.local(skin_at)) } else { self.input.acc };
-        let n = rotate(surface_pose.angle, surface.normal);
-        let share = s.tissue_share(o.ischial_tuberosity, &self.y, &self.memory.d_max);
-        (skin + share * (on_seat - skin).dot(&n) * n).y
+        let s = &self.occupant.system;
+        let pitch_rate = self.y[2 * s.n_dof() + 1];
+        s.interface_acceleration_z(&s.kinematics(&self.y), pitch_rate, &self.dy, &self.input, self.occupant.ischial_tuberosity, &self.memory.d_max)
     }
 
     /// Loads `[F_x, F_z, M_y]` at each spinal level, bottom up (thesis Figure 4.7:

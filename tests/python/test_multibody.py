@@ -63,3 +63,18 @@ def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis):
     for name in ["pelvis.acc_z", "head.acc_z"]:
         assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
     assert -car["spine.L3L4.force_z"].min() == pytest.approx(loads["standard_car_seat"]["compression_N"], rel=0.25)
+
+
+def test_live_comfort_on_a_rigid_seat_sees_the_floor_at_the_seat_surface(vibration_fmu):
+    """On a rigid seat the sit-bar moves with the floor: SEAT = 100 %; the pelvis,
+    near its resonance, amplifies (thesis 3.4)."""
+    from signals import input_table
+    t = np.arange(0.0, 10.0, 0.001)
+    signal = input_table("floor.acc_z", t, np.sin(2 * np.pi * 6.0 * t))
+    names = ["comfort.seat_ratio", "comfort.pelvis.seat_ratio", "comfort.a_w", "comfort.pelvis.a_w", "comfort.class"]
+    result = simulate_fmu(vibration_fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS["rigid"]}, input=signal,
+                          output=names, stop_time=10.0, output_interval=0.01)
+    assert result["comfort.seat_ratio"][-1] == pytest.approx(1.0, rel=0.02)
+    assert result["comfort.pelvis.seat_ratio"][-1] > 1.2
+    assert result["comfort.pelvis.a_w"][-1] > result["comfort.a_w"][-1] > 0.5
+    assert result["comfort.class"][-1] >= 1
