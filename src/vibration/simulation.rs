@@ -62,7 +62,7 @@ impl SeatedVibration {
         let reference: Vec<f64> = occupant.spine.iter().map(|&j| occupant.system.bushings[j].neutral_angle).collect();
         for _ in 0..POSTURE_ITERATIONS {
             // Only the last equilibrium must converge; the ones before steer the posture.
-            let _ = occupant.system.settle(y, memory, SETTLING_S);
+            occupant.system.settle(y, memory, SETTLING_S)?;
             let system = &mut occupant.system;
             for (&j, bend_ref) in occupant.spine.iter().zip(&reference) {
                 let b = &system.bushings[j];
@@ -248,6 +248,28 @@ mod tests {
             let weight = (sim.occupant.occupant_mass_kg + sim.occupant.seat_mass_kg) * 9.81;
             let carried = sim.mounting().0.y - sim.surface_force(2).y;
             assert!((carried - weight).abs() < 1e-3 * weight, "{name}: floor carries {carried} N of {weight} N");
+        }
+    }
+
+    /// Users set these parameters; each corner must settle (a failure here was a
+    /// Newton stall on a kink of the contact laws).
+    #[test]
+    fn occupants_and_seats_across_the_parameter_ranges_settle() {
+        let d = Configuration::default();
+        let corners = [
+            Configuration { occupant_mass_kg: 50.0, ..d.clone() },
+            Configuration { occupant_mass_kg: 110.0, stature_m: 1.95, ..d.clone() },
+            Configuration { stature_m: 1.55, muscle_stiffness_factor: 0.3, ..d.clone() },
+            Configuration { muscle_stiffness_factor: 5.0, cushion_stiffness_factor: 2.0, backrest_stiffness_factor: 2.0, ..d.clone() },
+            Configuration { cushion_stiffness_factor: 0.5, backrest_stiffness_factor: 0.5, suspension: Some((1.0e3, 0.0)), ..d.clone() },
+            Configuration { backrest_angle_change_rad: 0.15, cushion_thickness_m: Some(0.06), ..d.clone() },
+            Configuration { backrest_angle_change_rad: -0.1, suspension: Some((1.0e4, 5500.0)), ..d.clone() },
+        ];
+        for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
+            for (i, config) in corners.iter().enumerate() {
+                let sim = SeatedVibration::new(&seat(name), config).unwrap_or_else(|e| panic!("{name} corner {i}: {e}"));
+                assert!(sim.settling_residual_n < 0.07, "{name} corner {i}: {}", sim.settling_residual_n);
+            }
         }
     }
 
