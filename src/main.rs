@@ -17,6 +17,7 @@ const USAGE: &str = "usage: seatcomfort <command>
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
+  sweep [--out FILE]          the thesis 3.2 reference sweep as a CSV table (time, floor.acc_z) at 200 Hz
   sensitivity                 export, then thesis Table 6.2 (seat and suspension variants) through the FMU, next to the thesis
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
                               the 60 s reference sweep through the multibody occupant";
@@ -145,6 +146,20 @@ fn sensitivity() -> Result<(), String> {
     Ok(())
 }
 
+/// The thesis's reference sweep (§3.2) as a CSV table at 200 Hz, for importers
+/// and scripts that drive the FMU themselves.
+fn sweep_table(out: &Path) -> Result<(), String> {
+    let sweep = Sweep::thesis();
+    let rate = seatcomfort::analysis::shaker::THESIS_SAMPLE_RATE_HZ;
+    let n = (sweep.duration_s * rate).round() as usize;
+    write(out, &|w| {
+        writeln!(w, "time,floor.acc_z")?;
+        (0..=n).map(|k| k as f64 / rate).try_for_each(|t| writeln!(w, "{t},{}", sweep.acceleration(t)))
+    })?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
 /// Create `path` and fill it with `content`.
 fn write(path: &Path, content: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>) -> Result<(), String> {
     let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?);
@@ -205,6 +220,7 @@ fn main() -> ExitCode {
         Some("model-description") => model_description(args.iter().any(|a| a == "--write")),
         Some("demo") => demo(),
         Some("sensitivity") => sensitivity(),
+        Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
         Some("bench") => match option(&args, "--steps").map_or(Ok(200_000), str::parse) {
             Ok(steps) => bench(steps),

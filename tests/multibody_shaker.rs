@@ -8,10 +8,11 @@ use seatcomfort::analysis::validation::{checks, shake_multibody, SEATS};
 
 /// Targets of the issue list the model meets; the others are reported by the
 /// shaker command and in the model documentation.
-const MET: [&str; 6] = [
+const MET: [&str; 7] = [
     "seat-to-pelvis: one peak in 6.5-9 Hz",
     "L3-L4 peak compression within 25 % of 581 N",
     "seat-to-pelvis: peak in 3-4 Hz",
+    "seat-to-T1: peak in 3-4 Hz",
     "seat-to-head: peak in 3-4 Hz",
     "L3-L4 peak compression within 25 % of 852 N",
     "L3-L4 peak shear within a factor 2 of 147 N (posterior)",

@@ -28,21 +28,9 @@ def thesis_transmissibility(parameters, seat, f_hz):
     return abs((c * s + k) / (m * s**2 + c * s + k))
 
 
-def thesis_sweep(t, f0=0.5, f1=15.0, duration=60.0, stroke=0.0476, corner_hz=1.446, fade=2.0):
-    """The shaker input of thesis 3.2 as `seatcomfort::analysis::sweep` builds it:
-    exponential sweep, acceleration amplitude limited by the stroke below the
-    corner frequency, faded in and out (rms 2.35 m/s2, peak 0.4 g)."""
-    tau = duration / np.log(f1 / f0)
-    f = f0 * np.exp(t / tau)
-    phase = 2 * np.pi * f0 * tau * (np.exp(t / tau) - 1)
-    amplitude = stroke * (2 * np.pi * f) ** 2 * (1 + (f / corner_hz) ** 8) ** -0.25
-    edge = np.clip(np.minimum(t, duration - t) / fade, 0, 1)
-    return amplitude * edge**3 * (10 - 15 * edge + 6 * edge**2) * np.sin(phase)
-
-
 def frf_magnitude(x, y, fs, segment=4000):
-    """|H1| = |G_xy| / G_xx by Welch averaging (Hann, 75 % overlap)."""
-    window = np.hanning(segment)
+    """|H1| = |G_xy| / G_xx by Welch averaging (periodic Hann, 75 % overlap)."""
+    window = np.hanning(segment + 1)[:-1]
     starts = range(0, len(x) - segment + 1, segment // 4)
     gxx = sum(np.abs(np.fft.rfft(window * x[s:s + segment])) ** 2 for s in starts)
     gxy = sum(np.conj(np.fft.rfft(window * x[s:s + segment])) * np.fft.rfft(window * y[s:s + segment]) for s in starts)

@@ -1,5 +1,7 @@
 """The multibody occupant (occupant.model = multibody) driven by FMPy."""
 
+import subprocess
+
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
@@ -36,10 +38,19 @@ def test_vertical_sine_moves_the_occupant_and_results_are_finite(vibration_fmu):
     assert np.max(np.abs(result["head.acc_z"][steady])) > 2.0
 
 
-def shake(fmu, seat):
-    from signals import input_table, thesis_sweep
-    t = np.arange(0.0, 60.0, 0.005)
-    signal = input_table("floor.acc_z", t, thesis_sweep(t))
+@pytest.fixture(scope="module")
+def sweep(tmp_path_factory):
+    """The thesis 3.2 reference sweep as the project's CLI writes it."""
+    from conftest import REPOSITORY
+    path = tmp_path_factory.mktemp("sweep") / "sweep.csv"
+    subprocess.run([str(REPOSITORY / "target" / "release" / "seatcomfort"), "sweep", "--out", str(path)], check=True)
+    return np.genfromtxt(path, delimiter=",", names=True)
+
+
+def shake(fmu, seat, sweep):
+    from signals import input_table
+    t = sweep["time"]
+    signal = input_table("floor.acc_z", t, sweep["flooracc_z"])
     names = ["pelvis.acc_z", "head.acc_z", "spine.L3L4.force_z"]
     result = simulate_fmu(fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS[seat]}, input=signal,
                           output=names, stop_time=60.0, output_interval=0.005)
@@ -54,12 +65,12 @@ def peak_hz(floor, response):
     return f[band][np.argmax(h[band])]
 
 
-def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis):
+def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
     loads = thesis["spinal_loads_ch4"]["L3_L4_max"]
-    rigid, floor = shake(vibration_fmu, "rigid")
+    rigid, floor = shake(vibration_fmu, "rigid", sweep)
     assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
     assert -rigid["spine.L3L4.force_z"].min() == pytest.approx(loads["rigid_seat"]["compression_N"], rel=0.25)
-    car, floor = shake(vibration_fmu, "standard")
+    car, floor = shake(vibration_fmu, "standard", sweep)
     for name in ["pelvis.acc_z", "head.acc_z"]:
         assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
     assert -car["spine.L3L4.force_z"].min() == pytest.approx(loads["standard_car_seat"]["compression_N"], rel=0.25)
