@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod comfort;
+pub mod cross_check;
 pub mod documentation;
 pub mod fmi2;
 pub mod importer;

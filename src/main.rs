@@ -13,7 +13,8 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 const USAGE: &str = "usage: seatcomfort <command>
-  export [--out DIR]          build every FMU as DIR/<modelIdentifier>.fmu (default: fmu/)
+  export [--out DIR]          build every FMU as DIR/<modelIdentifier>.fmu (default: fmu/) and its FMI cross-check
+                              files (reference result, input, options, ReadMe) under DIR/cross-check
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
@@ -38,9 +39,17 @@ fn fmu_binary() -> Result<PathBuf, String> {
     }
 }
 
+/// Every FMU into `out`, with its FMI cross-check files under `out/cross-check`.
 fn export(out: &Path) -> Result<Vec<PathBuf>, String> {
     let library = fmu_binary()?;
-    models::ALL.iter().map(|m| seatcomfort::package::export(m, &library, &repository().join("fmu"), out)).collect()
+    models::ALL
+        .iter()
+        .map(|m| {
+            let fmu = seatcomfort::package::export(m, &library, &repository().join("fmu"), out)?;
+            seatcomfort::cross_check::write(&fmu, (m.info)().model_identifier, &out.join("cross-check"))?;
+            Ok(fmu)
+        })
+        .collect()
 }
 
 fn model_description(write: bool) -> Result<(), String> {

@@ -59,7 +59,7 @@ impl SineTest {
         let n_total = n_settle + (self.measure_periods * period / self.step_s).ceil() as usize;
         let a = |t: f64| self.amplitude * (2.0 * std::f64::consts::PI * self.f_hz * t).sin();
         let (mut times, mut outputs) = (Vec::new(), Vec::new());
-        shaker::drive(instance, input_vr, &a, self.step_s, n_total, &[output_vr], &mut |k, y| {
+        shaker::drive(instance, input_vr, &a, self.step_s, n_total, &[output_vr], shaker::InputBetweenSteps::Linear, &mut |k, y| {
             if k >= n_settle {
                 times.push(k as f64 * self.step_s);
                 outputs.push(y[0]);

@@ -49,6 +49,7 @@ pub fn drive(
     step_s: f64,
     steps: usize,
     output_vrs: &[u32],
+    between_steps: InputBetweenSteps,
     record: &mut dyn FnMut(usize, &[f64]),
 ) -> Result<(), String> {
     for k in 0..=steps {
@@ -58,7 +59,10 @@ pub fn drive(
         instance.set_real(&[input_vr], &[value]).map_err(fail)?;
         record(k, &instance.get_real(output_vrs).map_err(fail)?);
         if k < steps {
-            let slope = (signal(t + step_s) - value) / step_s;
+            let slope = match between_steps {
+                InputBetweenSteps::Linear => (signal(t + step_s) - value) / step_s,
+                InputBetweenSteps::Held => 0.0,
+            };
             instance.set_input_slopes(&[input_vr], &[slope]).map_err(fail)?;
             instance.do_step(t, step_s).map_err(fail)?;
         }
@@ -74,6 +78,15 @@ pub struct ShakerTest<'s> {
     pub outputs: Vec<String>,
     pub duration_s: f64,
     pub step_s: f64,
+    /// How the input runs between communication points: a straight line (value
+    /// and slope, as this crate's FMUs can interpolate) or held.
+    pub between_steps: InputBetweenSteps,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InputBetweenSteps {
+    Linear,
+    Held,
 }
 
 impl<'s> ShakerTest<'s> {
@@ -85,6 +98,7 @@ impl<'s> ShakerTest<'s> {
             outputs: outputs.iter().map(|s| s.to_string()).collect(),
             duration_s,
             step_s: 1.0 / THESIS_SAMPLE_RATE_HZ,
+            between_steps: InputBetweenSteps::Linear,
         }
     }
 
@@ -96,7 +110,7 @@ impl<'s> ShakerTest<'s> {
         let steps = (self.duration_s / self.step_s).round() as usize;
         let mut columns = vec![Vec::new(); self.outputs.len() + 1];
         let mut time_s = Vec::with_capacity(steps + 1);
-        drive(instance, input_vr, self.signal, self.step_s, steps, &output_vrs, &mut |k, values| {
+        drive(instance, input_vr, self.signal, self.step_s, steps, &output_vrs, self.between_steps, &mut |k, values| {
             let t = k as f64 * self.step_s;
             time_s.push(t);
             columns[0].push((self.signal)(t));
