@@ -364,3 +364,33 @@ fn unsupported_functions_answer_with_an_error_and_a_reason() {
     assert_eq!(instance.set_input_slopes(&acc, &[1.0]), Err(Status::Error), "slope of an output");
     instance.do_step(0.0, 1e-3).unwrap();
 }
+
+/// A multibody state serialized in one instance continues bit-identically in a
+/// fresh one, which settles its own occupant from the restored parameters;
+/// the live comfort outputs continue with it.
+#[test]
+fn multibody_state_restores_in_a_fresh_instance_with_its_comfort_history() {
+    let fmu = vibration_fmu();
+    let outputs = [vr(&fmu, "pelvis.acc_z"), vr(&fmu, "spine.L3L4.force_z"), vr(&fmu, "comfort.a_w"), vr(&fmu, "comfort.pelvis.vdv")];
+    let instance = fmu.instantiate("multibody").unwrap();
+    instance.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", 2.0)]).unwrap();
+    let h = 5e-3;
+    let input = vr(&fmu, "floor.acc_z");
+    let drive = |instance: &seatcomfort::importer::Instance, k0: usize, n: usize| -> Vec<f64> {
+        (k0..k0 + n)
+            .flat_map(|k| {
+                let t = k as f64 * h;
+                instance.set_real(&[input], &[2.0 * (2.0 * std::f64::consts::PI * 3.5 * t).sin()]).unwrap();
+                instance.do_step(t, h).unwrap();
+                instance.get_real(&outputs).unwrap()
+            })
+            .collect()
+    };
+    drive(&instance, 0, 200);
+    let bytes = instance.serialize_state().unwrap();
+    let continued = drive(&instance, 200, 100);
+    let other = fmu.instantiate("fresh").unwrap();
+    other.restore_serialized_state(&bytes).unwrap();
+    assert_eq!(bits(&drive(&other, 200, 100)), bits(&continued));
+    assert!(continued[continued.len() - 2] > 0.1, "comfort.a_w has a history");
+}

@@ -36,6 +36,8 @@ pub struct HumanSeatVibration {
     cushion_thickness_m: f64,
     resources: Option<PathBuf>,
     multibody: Option<Box<SeatedVibration>>,
+    /// Seat type and configuration the multibody simulation was settled with.
+    settled_for: Option<(i32, Configuration)>,
     /// ISO 2631-1 comfort so far of the seat-surface acceleration (ISO's
     /// measuring point) and of the pelvis's (thesis 6.2), at every internal step.
     comfort: LiveComfort,
@@ -109,6 +111,16 @@ impl HumanSeatVibration {
             Some(path) => SeatData::read(&path),
             None => SeatData::parse(built_in),
         }
+    }
+
+    /// Settle the multibody occupant for the current seat and configuration.
+    fn settle(&mut self) -> Result<(), String> {
+        let seat = self.seat_data()?;
+        let mut sim = SeatedVibration::new(&seat, &self.config).map_err(|e| format!("settling the occupant into the {}: {e}", seat.name))?;
+        sim.input = self.floor_input();
+        self.multibody = Some(Box::new(sim));
+        self.settled_for = Some((self.seat_type, self.config.clone()));
+        Ok(())
     }
 
     fn multibody(&self) -> Option<&SeatedVibration> {
@@ -412,6 +424,7 @@ impl FmuModel for HumanSeatVibration {
             cushion_thickness_m: 0.10,
             resources: resources.map(Path::to_path_buf),
             multibody: None,
+            settled_for: None,
             comfort: LiveComfort::new(),
             pelvis_comfort: LiveComfort::new(),
             elapsed_s: 0.0,
@@ -436,10 +449,7 @@ impl FmuModel for HumanSeatVibration {
         self.pelvis_comfort = LiveComfort::new();
         self.elapsed_s = 0.0;
         if self.occupant_model == OCCUPANT_MULTIBODY {
-            let seat = self.seat_data().map_err(ModelError::Error)?;
-            let mut sim = SeatedVibration::new(&seat, &self.config).map_err(|e| ModelError::Error(format!("settling the occupant into the {}: {e}", seat.name)))?;
-            sim.input = self.floor_input();
-            self.multibody = Some(Box::new(sim));
+            self.settle().map_err(ModelError::Error)?;
         }
         Ok(())
     }
@@ -502,10 +512,20 @@ impl FmuModel for HumanSeatVibration {
         comfort.load_state(input)?;
         pelvis_comfort.load_state(input)?;
         let rest = input.as_slice();
+        if !rest.is_empty() {
+            // A state from another instance or process: the multibody model is
+            // rebuilt from the restored parameters, then given the state.
+            if self.occupant_model != OCCUPANT_MULTIBODY {
+                return Err(format!("the state holds {} multibody values but occupant.model is not multibody", rest.len()));
+            }
+            if self.settled_for.as_ref() != Some(&(self.seat_type, self.config.clone())) {
+                self.sync();
+                self.settle()?;
+            }
+        }
         match self.multibody.as_mut() {
-            Some(sim) => sim.load_state(rest)?,
-            None if rest.is_empty() => {}
-            None => return Err(format!("the state holds {} multibody values but this instance has no settled multibody occupant (initialize it with the same parameters first)", rest.len())),
+            Some(sim) if !rest.is_empty() => sim.load_state(rest)?,
+            _ => self.multibody = None,
         }
         self.sync();
         self.occupant.state.z_m = z;
