@@ -15,12 +15,12 @@ and FMPy). Results, one row per point with its parameters, metrics and error
 import argparse
 import csv
 import itertools
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
+
+from reference_sweep import reference_sweep
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 METRICS = ["comfort.a_w", "comfort.vdv", "comfort.seat_ratio", "comfort.class", "comfort.pelvis.a_w"]
@@ -49,18 +49,6 @@ def design(kind, factors, n, seed):
         return [{name: float(column[i]) for name, column in columns.items()} for i in range(n)]
     columns = {name: rng.normal(mean, std, n) for name, (mean, std) in POPULATION.items()}
     return [{name: float(column[i]) for name, column in columns.items()} for i in range(n)]
-
-
-def reference_sweep(duration):
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "sweep.csv"
-        subprocess.run([str(REPOSITORY / "target" / "release" / "seatcomfort"), "sweep", "--out", str(path)],
-                       check=True, capture_output=True)
-        table = np.genfromtxt(path, delimiter=",", names=True)
-    keep = table["time"] <= duration
-    signal = np.zeros(keep.sum(), dtype=[("time", np.float64), ("floor.acc_z", np.float64)])
-    signal["time"], signal["floor.acc_z"] = table["time"][keep], table["flooracc_z"][keep]
-    return signal
 
 
 def run_point(fmu, point, signal, fixed):

@@ -9,8 +9,7 @@ Needs the packaged FMU (`cargo run --release -- export`) and the CLI binary
 """
 
 import argparse
-import subprocess
-import tempfile
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -20,23 +19,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy import simulate_fmu  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from reference_sweep import reference_sweep  # noqa: E402
+
 REPOSITORY = Path(__file__).resolve().parents[2]
 SEATS = {"rigid": 1, "standard": 2}
 OUTPUTS = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "seat.surface.acc_z", "spine.L3L4.force_z",
            "comfort.a_w", "comfort.vdv", "comfort.seat_ratio", "comfort.class"]
-
-
-def reference_sweep(duration):
-    """The thesis sweep as `seatcomfort sweep` writes it, cut to `duration` seconds."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "sweep.csv"
-        subprocess.run([str(REPOSITORY / "target" / "release" / "seatcomfort"), "sweep", "--out", str(path)],
-                       check=True, capture_output=True)
-        table = np.genfromtxt(path, delimiter=",", names=True)
-    keep = table["time"] <= duration
-    signal = np.zeros(keep.sum(), dtype=[("time", np.float64), ("floor.acc_z", np.float64)])
-    signal["time"], signal["floor.acc_z"] = table["time"][keep], table["flooracc_z"][keep]
-    return signal
 
 
 def main():
