@@ -15,4 +15,5 @@ pub mod model_description;
 pub mod models;
 pub mod package;
 pub mod pressure;
+pub mod report;
 pub mod vibration;

@@ -16,6 +16,8 @@ const USAGE: &str = "usage: seatcomfort <command>
   export [--out DIR]          build every FMU as DIR/<modelIdentifier>.fmu (default: fmu/) and its FMI cross-check
                               files (reference result, input, options, ReadMe) under DIR/cross-check
   model-description [--write] print (or write to modelDescription/) each generated modelDescription.xml
+  report [--out DIR]          export, then the validation report (transmissibilities, targets, scores, spinal loads,
+                              Table 6.2) as DIR/index.html (default: report/)
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
   sweep [--out FILE]          the thesis 3.2 reference sweep as a CSV table (time, floor.acc_z) at 200 Hz
@@ -169,6 +171,21 @@ fn sweep_table(out: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// The validation report: shaker runs on both seats and Table 6.2, in one HTML page.
+fn report(out: &Path) -> Result<(), String> {
+    export(&repository().join("fmu"))?;
+    let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
+    let rigid = validation::shake_multibody(&fmu, &validation::SEATS[0], &[])?;
+    let car = validation::shake_multibody(&fmu, &validation::SEATS[1], &[])?;
+    let sensitivity = validation::TABLE_6_2.iter().map(|v| validation::comfort_of_variant(&fmu, v).map(|r| (v, r))).collect::<Result<Vec<_>, _>>()?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let page = out.join("index.html");
+    std::fs::write(&page, seatcomfort::report::html(&rigid, &car, &sensitivity)).map_err(|e| format!("{}: {e}", page.display()))?;
+    let met = validation::checks(&rigid, &car).iter().filter(|c| c.met).count();
+    println!("{met} of 15 thesis targets met; wrote {} (open it in a browser)", page.display());
+    Ok(())
+}
+
 /// Create `path` and fill it with `content`.
 fn write(path: &Path, content: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>) -> Result<(), String> {
     let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?);
@@ -229,6 +246,7 @@ fn main() -> ExitCode {
         Some("model-description") => model_description(args.iter().any(|a| a == "--write")),
         Some("demo") => demo(),
         Some("sensitivity") => sensitivity(),
+        Some("report") => report(&option(&args, "--out").map_or_else(|| repository().join("report"), PathBuf::from)),
         Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
         Some("bench") => match option(&args, "--steps").map_or(Ok(200_000), str::parse) {

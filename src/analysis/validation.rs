@@ -9,6 +9,7 @@ use super::scores::{frequency_score, LINEAR_DOMAIN_HZ};
 use super::shaker::{frequency_responses, FLOOR_ACCELERATION};
 use super::{FrequencyResponse, ShakerTest, Sweep, TimeSeries};
 use crate::importer::Fmu;
+use crate::vibration::occupant::spinal_levels;
 
 /// One test seat with the thesis's numbers for it (thesis-targets.json:
 /// `vibration_experiment_ch3.resonances_hz`, `validation_scores_ch7`,
@@ -89,6 +90,8 @@ pub struct ShakerResult {
     pub l3l4_compression_n: f64,
     pub l3l4_anterior_shear_n: f64,
     pub l3l4_posterior_shear_n: f64,
+    /// Per spinal level, bottom up: largest compression, anterior and posterior shear (N).
+    pub spinal_peaks: Vec<(&'static str, [f64; 3])>,
     pub wall_time_s: f64,
 }
 
@@ -111,19 +114,31 @@ pub fn shake_multibody(fmu: &Fmu, seat: &SeatTargets, parameters: &[(&str, f64)]
     instance.initialize(0.0, &all)?;
     let sweep = Sweep::thesis();
     let signal = |t| sweep.acceleration(t);
-    let outputs = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "spine.L3L4.force_z", "spine.L3L4.force_x"];
+    let levels: Vec<&'static str> = spinal_levels().collect();
+    let spine: Vec<String> = levels.iter().flat_map(|l| [format!("spine.{l}.force_z"), format!("spine.{l}.force_x")]).collect();
+    let outputs: Vec<&str> = ["pelvis.acc_z", "T1.acc_z", "head.acc_z"].into_iter().chain(spine.iter().map(String::as_str)).collect();
     let started = std::time::Instant::now();
     let record = ShakerTest::new(&signal, sweep.duration_s, &outputs).run(&instance)?;
     let wall_time_s = started.elapsed().as_secs_f64();
     let pairs: Vec<(&str, &str)> = TRANSMISSIBILITIES.iter().map(|(_, i, o)| (*i, *o)).collect();
     let responses = frequency_responses(&record, &pairs, SEGMENT, Overlap::ThreeQuarters)?;
     let transmissibilities = TRANSMISSIBILITIES.iter().zip(&responses).map(|((name, ..), frf)| linear_domain(name, frf)).collect::<Result<_, _>>()?;
-    let axial = record.column("spine.L3L4.force_z")?;
-    let shear = record.column("spine.L3L4.force_x")?;
+    let peaks = |level: &str| -> Result<[f64; 3], String> {
+        let axial = record.column(&format!("spine.{level}.force_z"))?;
+        let shear = record.column(&format!("spine.{level}.force_x"))?;
+        Ok([
+            -axial.iter().fold(f64::INFINITY, |m, v| m.min(*v)),
+            shear.iter().fold(0.0, |m: f64, v| m.max(*v)),
+            -shear.iter().fold(0.0, |m: f64, v| m.min(*v)),
+        ])
+    };
+    let spinal_peaks = levels.iter().map(|l| peaks(l).map(|p| (*l, p))).collect::<Result<Vec<_>, _>>()?;
+    let [l3l4_compression_n, l3l4_anterior_shear_n, l3l4_posterior_shear_n] = peaks("L3L4")?;
     Ok(ShakerResult {
-        l3l4_compression_n: -axial.iter().fold(f64::INFINITY, |m, v| m.min(*v)),
-        l3l4_anterior_shear_n: shear.iter().fold(0.0, |m: f64, v| m.max(*v)),
-        l3l4_posterior_shear_n: -shear.iter().fold(0.0, |m: f64, v| m.min(*v)),
+        l3l4_compression_n,
+        l3l4_anterior_shear_n,
+        l3l4_posterior_shear_n,
+        spinal_peaks,
         record,
         responses,
         transmissibilities,
