@@ -7,7 +7,7 @@
 
 mod sparse;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 pub use sparse::SparseMatrix;
 
@@ -17,6 +17,7 @@ use super::element::{
 };
 use super::material::Material;
 use super::mesh::{ElementKind, Mesh};
+use super::rigid::RigidBodies;
 use nalgebra::Vector3;
 use std::fmt;
 
@@ -54,6 +55,8 @@ pub struct Model {
     pub nodal_forces: Vec<(usize, f64)>,
     /// `(dof, displacement m)` at `λ = 1`.
     pub dirichlet: Vec<(usize, f64)>,
+    /// Rigid bodies whose DOFs follow the nodal ones (see [`RigidBodies::dof`]).
+    pub rigid: RigidBodies,
 }
 
 impl Model {
@@ -72,11 +75,19 @@ impl Model {
             gravity: Vector3::zeros(),
             nodal_forces: Vec::new(),
             dirichlet: Vec::new(),
+            rigid: RigidBodies::default(),
         }
     }
 
+    /// Nodal DOFs followed by six per rigid body.
     pub fn dof_count(&self) -> usize {
-        3 * self.mesh.nodes.len()
+        3 * self.mesh.nodes.len() + self.rigid.dof_count()
+    }
+
+    /// Global index of DOF `k` (0–2 translation, 3–5 rotation vector) of
+    /// rigid body `body`.
+    pub fn rigid_dof(&self, body: usize, k: usize) -> usize {
+        RigidBodies::dof(self.mesh.nodes.len(), body, k)
     }
 
     /// Prescribes displacement component `component` of every node of the
@@ -115,11 +126,14 @@ impl Model {
         (0..used.len()).filter(|&n| !used[n]).collect()
     }
 
-    /// Sparsity pattern of the elements plus extra coupled node groups.
+    /// Sparsity pattern of the elements, the rigid bodies (two pseudo-nodes
+    /// each) and extra coupled node groups.
     pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
-        let extra = extra.iter().map(Vec::as_slice);
-        SparseMatrix::with_node_groups(self.mesh.nodes.len(), elements.chain(extra))
+        let rigid = self.rigid.couplings(&self.mesh);
+        let extra = extra.iter().chain(&rigid).map(Vec::as_slice);
+        let pseudo_nodes = self.rigid.dof_count() / 3;
+        SparseMatrix::with_node_groups(self.mesh.nodes.len() + pseudo_nodes, elements.chain(extra))
     }
 
     /// External force `f_ext` at `λ = 1` (N): consistent gravity
@@ -224,6 +238,13 @@ impl Constraints {
             fixed,
             values: dirichlet.to_vec(),
         }
+    }
+
+    /// Holds `dofs` as well, without a prescribed value: DOFs another part
+    /// of the model sets (rigid-body slaves).
+    pub fn hold(mut self, dofs: &[usize]) -> Self {
+        dofs.iter().for_each(|&d| self.fixed[d] = true);
+        self
     }
 
     pub fn is_fixed(&self, dof: usize) -> bool {

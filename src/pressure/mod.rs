@@ -18,6 +18,10 @@
 //!   its node-to-surface implementation (rigid plane or deformable surface
 //!   master; augmented Lagrangian normal contact with a gap tolerance,
 //!   regularized Coulomb friction, per-node pressure and shear);
+//! * [`rigid`]: rigid bodies (bones) with six DOFs each (finite rotation
+//!   vector, exact tangent) that mesh nodes follow by master–slave
+//!   elimination, dead point loads, spherical joints; prescribed body DOFs
+//!   via `Model::rigid_dof`;
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
 //!   prescribed-displacement predictor, faer sparse Cholesky (LU when the
 //!   tangent is unsymmetric or indefinite, symbolic factorizations reused),
@@ -40,6 +44,7 @@ pub mod contact;
 pub mod element;
 pub mod material;
 pub mod mesh;
+pub mod rigid;
 pub mod solver;
 pub mod tensor;
 #[cfg(test)]

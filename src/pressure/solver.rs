@@ -134,7 +134,8 @@ pub struct StepReport {
 /// Equilibrium at `λ = 1`.
 #[derive(Clone, Debug)]
 pub struct Solution {
-    /// Nodal displacements (m), node-major.
+    /// Nodal displacements (m), node-major, then the rigid-body DOFs
+    /// (translation m, rotation vector rad; see `Model::rigid_dof`).
     pub u: Vec<f64>,
     /// `f_int + f_contact − f_ext` (N): the reaction at constrained DOFs,
     /// ≈ 0 elsewhere.
@@ -183,7 +184,7 @@ impl NewtonSolver {
         let mut work = Work {
             model,
             contacts,
-            constraints: Constraints::new(ndof, &fixed_dofs(model)),
+            constraints: Constraints::new(ndof, &fixed_dofs(model)).hold(&model.rigid.slave_dofs()),
             f_ext: model.external_force().map_err(SolveError::Load)?,
             residual: vec![0.0; ndof],
             tangent: model.sparsity(&couplings),
@@ -367,6 +368,7 @@ impl NewtonSolver {
                 .iter_mut()
                 .zip(u.iter().zip(delta))
                 .for_each(|(t, (a, b))| *t = a + alpha * b);
+            work.model.rigid.place_slaves(&work.model.mesh.nodes, trial);
             match evaluate(work, trial, lambda, true) {
                 Ok(scale) => {
                     let new_norm = free_norm(&work.residual, &work.constraints);
@@ -383,8 +385,10 @@ impl NewtonSolver {
     }
 }
 
-/// Residual `r = f_int + f_c − λ f_ext` (all DOFs) and, if asked, the tangent
-/// at `u`, into `work`; returns the force scale `max(‖f_int + f_c‖, λ‖f_ext‖)`.
+/// Residual `r = f_int + f_c − λ f_ext` (all DOFs, rigid-body slaves
+/// condensed onto their bodies) and, if asked, the tangent at `u`, into
+/// `work`; returns the force scale `max(‖f_int + f_c‖, λ‖f_ext‖)` with the
+/// rigid-body loads counted in `f_ext`.
 fn evaluate(
     work: &mut Work<'_, '_>,
     u: &[f64],
@@ -406,11 +410,21 @@ fn evaluate(
         );
     }
     let internal = work.residual.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let external = lambda * work.f_ext.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let external = lambda
+        * (work.f_ext.iter().map(|v| v * v).sum::<f64>() + work.model.rigid.load_norm().powi(2))
+            .sqrt();
     work.residual
         .iter_mut()
         .zip(&work.f_ext)
         .for_each(|(r, f)| *r -= lambda * f);
+    let tangent = with_tangent.then_some(&mut work.tangent);
+    work.model.rigid.condense(
+        &work.model.mesh.nodes,
+        u,
+        lambda,
+        &mut work.residual,
+        tangent,
+    );
     if work.residual.iter().all(|v| v.is_finite()) {
         Ok(internal.max(external))
     } else {

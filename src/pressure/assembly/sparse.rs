@@ -68,6 +68,11 @@ impl SparseMatrix {
         self.position(row, col).map_or(0.0, |p| self.values[p])
     }
 
+    /// Adds `value` to the entry stored at `position` (from [`Self::position`]).
+    pub fn add_at(&mut self, position: usize, value: f64) {
+        self.values[position] += value;
+    }
+
     /// Adds the dense block `entry(p, q)` over the node-major DOFs of `nodes`
     /// (`p`, `q` local DOF indices).
     ///
