@@ -4,6 +4,8 @@
 //!
 //! * [`structured_box`] — deterministic box mesher (cushion block, tests);
 //! * [`read_msh`] — Gmsh MSH 4.1 ASCII importer (buttocks geometry);
+//! * [`voxel_mesh`] — conforming TET4 mesh of an implicitly classified
+//!   solid on a regular grid (procedural buttocks geometry);
 //! * [`quality`] — dihedral-angle and radius-ratio report.
 
 mod gmsh;
@@ -11,7 +13,10 @@ pub mod quality;
 mod structured;
 
 pub use gmsh::{read_msh, MshError};
+mod voxel;
+
 pub use structured::structured_box;
+pub use voxel::{voxel_mesh, Voxel, VoxelGrid, SKIN_REGION, TISSUE_REGION};
 
 use super::element::TET10_EDGES;
 use nalgebra::Vector3;

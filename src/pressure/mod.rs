@@ -40,6 +40,7 @@
 //! node-major `[u1x, u1y, u1z, u2x, …]`.
 
 pub mod assembly;
+pub mod buttocks;
 pub mod contact;
 pub mod element;
 pub mod material;

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 /// Corner offsets (in units of `step`) of the six Kuhn tetrahedra of the cell
 /// whose lowest corner is `base`, positively oriented.
-fn kuhn_tets(base: [usize; 3], step: usize) -> [[[usize; 3]; 4]; 6] {
+pub(crate) fn kuhn_tets(base: [usize; 3], step: usize) -> [[[usize; 3]; 4]; 6] {
     const PERMS: [[usize; 3]; 6] = [
         [0, 1, 2],
         [0, 2, 1],
@@ -92,7 +92,7 @@ fn grid_points(origin: Vector3<f64>, size: [f64; 3], dims: [usize; 3]) -> Vec<Ve
     nodes
 }
 
-const SIDE_NAMES: [[&str; 2]; 3] = [["x-", "x+"], ["y-", "y+"], ["z-", "z+"]];
+pub(crate) const SIDE_NAMES: [[&str; 2]; 3] = [["x-", "x+"], ["y-", "y+"], ["z-", "z+"]];
 
 /// Grid indices of node `n` on a grid of `dims` points.
 fn grid_index(n: usize, dims: [usize; 3]) -> [usize; 3] {
