@@ -46,6 +46,7 @@ pub mod element;
 pub mod material;
 pub mod mesh;
 pub mod rigid;
+pub mod seated;
 pub mod solver;
 pub mod tensor;
 #[cfg(test)]
