@@ -130,7 +130,7 @@ impl Model {
     /// each) and extra coupled node groups.
     pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
-        let rigid = self.rigid.couplings(&self.mesh);
+        let rigid = self.rigid.couplings(&self.mesh, extra);
         let extra = extra.iter().chain(&rigid).map(Vec::as_slice);
         let pseudo_nodes = self.rigid.dof_count() / 3;
         SparseMatrix::with_node_groups(self.mesh.nodes.len() + pseudo_nodes, elements.chain(extra))

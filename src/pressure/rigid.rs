@@ -163,26 +163,27 @@ impl RigidBodies {
         nodes.flat_map(|&n| [3 * n, 3 * n + 1, 3 * n + 2]).collect()
     }
 
-    /// Node groups for the sparsity pattern: every element with a slave node
-    /// together with the pseudo-nodes of the bodies it touches, each body's
-    /// own pseudo-nodes, and the two bodies of each joint.
-    pub fn couplings(&self, mesh: &Mesh) -> Vec<Vec<usize>> {
+    /// Node groups for the sparsity pattern: every element or `extra` group
+    /// (contact pairs) with a slave node, together with the pseudo-nodes of
+    /// the bodies it touches; each body's own pseudo-nodes; the two bodies
+    /// of each joint.
+    pub fn couplings(&self, mesh: &Mesh, extra: &[Vec<usize>]) -> Vec<Vec<usize>> {
         let n = mesh.nodes.len();
         let pseudo = |b: usize| [n + 2 * b, n + 2 * b + 1];
         let owner = self.owners(n);
         let mut groups: Vec<Vec<usize>> =
             (0..self.bodies.len()).map(|b| pseudo(b).to_vec()).collect();
-        for e in 0..mesh.element_count() {
-            let conn = mesh.element(e);
-            let mut touched: Vec<usize> = conn.iter().filter_map(|&a| owner[a]).collect();
+        let elements = (0..mesh.element_count()).map(|e| mesh.element(e));
+        for group in elements.chain(extra.iter().map(Vec::as_slice)) {
+            let mut touched: Vec<usize> = group.iter().filter_map(|&a| owner[a]).collect();
             if touched.is_empty() {
                 continue;
             }
             touched.sort_unstable();
             touched.dedup();
-            let mut group = conn.to_vec();
-            group.extend(touched.into_iter().flat_map(pseudo));
-            groups.push(group);
+            let mut coupled = group.to_vec();
+            coupled.extend(touched.into_iter().flat_map(pseudo));
+            groups.push(coupled);
         }
         groups.extend(
             self.joints

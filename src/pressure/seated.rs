@@ -91,6 +91,9 @@ pub struct SeatedResult {
     pub nodes: usize,
     pub elements: usize,
     pub load_steps: usize,
+    /// Newton iterations and augmented Lagrangian passes, summed over steps.
+    pub iterations: usize,
+    pub augmentations: usize,
 }
 
 /// Penalty and gap tolerance for the skin contact: `ε_N = 10⁸ Pa/m` makes
@@ -217,22 +220,19 @@ impl SeatedCase {
     pub fn solve(&self) -> Result<SeatedResult, SolveError> {
         let (model, mut contact) = self.build();
         let mut solver = NewtonSolver::new(SolverOptions {
-            initial_step: 0.1,
             max_iterations: 30,
             ..Default::default()
         });
         let sol = solver.solve(&model, &mut [&mut contact])?;
         let states = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-        Ok(self.evaluate(&model, &sol.u, &states, sol.steps.len()))
+        let mut result = self.evaluate(&model, &sol.u, &states);
+        result.load_steps = sol.steps.len();
+        result.iterations = sol.steps.iter().map(|s| s.iterations).sum();
+        result.augmentations = sol.steps.iter().map(|s| s.augmentations).sum();
+        Ok(result)
     }
 
-    fn evaluate(
-        &self,
-        model: &Model,
-        u: &[f64],
-        states: &[NodeContact],
-        load_steps: usize,
-    ) -> SeatedResult {
+    fn evaluate(&self, model: &Model, u: &[f64], states: &[NodeContact]) -> SeatedResult {
         let area = contact_area(states);
         let force = total_force(states);
         let peak = states
@@ -249,7 +249,9 @@ impl SeatedCase {
             pelvis_settlement: u[model.rigid_dof(0, 2)],
             nodes: model.mesh.nodes.len(),
             elements: model.mesh.element_count(),
-            load_steps,
+            load_steps: 0,
+            iterations: 0,
+            augmentations: 0,
         }
     }
 
