@@ -81,7 +81,8 @@ pub struct ButtocksParameters {
     /// Unloaded soft tissue between the tuberosities and the skin: 25 mm,
     /// mid-range of the 20–30 mm reported from seated MRI/ultrasound.
     pub tissue_under_tuberosities: f64,
-    /// Height of the upper cut (m), above the iliac block's bottom.
+    /// Height of the upper cut above the seat (m); the trunk above it is
+    /// represented by the pelvis body's load.
     pub top: f64,
     /// Modelled thigh length ahead of the tuberosities (m); the buttock–knee
     /// length of the 50th-percentile male is ≈ 595 mm (Pheasant 1996), of

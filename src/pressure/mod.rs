@@ -8,8 +8,9 @@
 //!   force, material + geometric tangent stiffness, consistent nodal
 //!   volumes for body forces);
 //! * [`mesh`]: tetrahedral meshes with regions, node sets and face sets; a
-//!   structured box mesher (Kuhn split, conforming), a Gmsh MSH 4.1 ASCII
-//!   importer and a quality report;
+//!   structured box mesher (Kuhn split, conforming), a voxel mesher of
+//!   implicitly classified solids, a Gmsh MSH 4.1 ASCII importer and a
+//!   quality report;
 //! * [`assembly`]: a [`assembly::Model`] (mesh, one material section per
 //!   region, gravity, nodal and traction loads, prescribed displacements)
 //!   assembled into a global residual and a sparse CSC tangent whose
@@ -22,6 +23,13 @@
 //!   vector, exact tangent) that mesh nodes follow by master–slave
 //!   elimination, dead point loads, spherical joints; prescribed body DOFs
 //!   via `Model::rigid_dof`;
+//! * [`buttocks`]: procedural seated buttocks–thigh geometry
+//!   (superellipsoid skin, pelvis with ischial tuberosities, sacrum,
+//!   femora; 50th-percentile-male parameters) meshed by the voxel mesher;
+//! * [`seated`]: the thesis Ch. 5 load case — bones as rigid bodies, upper
+//!   body weight on the pelvis, hip joints, frictional contact with a rigid
+//!   plane or a foam cushion; peak/mean pressure, contact area, tissue
+//!   von Mises under the tuberosities;
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
 //!   prescribed-displacement predictor, faer sparse Cholesky (LU when the
 //!   tangent is unsymmetric or indefinite, symbolic factorizations reused),

@@ -51,8 +51,10 @@ pub enum Seat {
 }
 
 impl Seat {
-    /// Thesis §5.3.1 validation cushion: 430 × 430 mm, three layers of
-    /// 26.875 mm (80.6 mm thick), here with `cells` elements per side.
+    /// Footprint and layering of the thesis's §5.3.1 validation seat
+    /// (430 × 430 mm, three layers of 26.875 mm, 80.6 mm thick) with the
+    /// foam of [`Hyperfoam::seat_foam_default`] (`E0 = 0.2 MPa`, the §5.3.2
+    /// soft cushion); `cells` elements along each side.
     pub fn thesis_cushion(cells: usize) -> Self {
         Seat::FoamCushion {
             size: [0.43, 0.43, 3.0 * 0.026875],
