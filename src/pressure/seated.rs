@@ -51,14 +51,14 @@ pub enum Seat {
 }
 
 impl Seat {
-    /// Footprint and layering of the thesis's §5.3.1 validation seat
-    /// (430 × 430 mm, three layers of 26.875 mm, 80.6 mm thick) with the
-    /// foam of [`Hyperfoam::seat_foam_default`] (`E0 = 0.2 MPa`, the §5.3.2
-    /// soft cushion); `cells` elements along each side.
-    pub fn thesis_cushion(cells: usize) -> Self {
+    /// The thesis's parameter-study cushion (§5.3.2, Fig. 5.7 "soft
+    /// surface"): 500 × 600 mm, 60 mm thick, three layers of 20 mm elements,
+    /// here of [`Hyperfoam::seat_foam_default`] (`E0 = 0.2 MPa`, the
+    /// §5.3.2 soft-cushion stiffness).
+    pub fn parameter_study_cushion() -> Self {
         Seat::FoamCushion {
-            size: [0.43, 0.43, 3.0 * 0.026875],
-            cells: [cells, cells, 3],
+            size: [0.5, 0.6, 0.06],
+            cells: [25, 30, 3],
         }
     }
 }
@@ -113,10 +113,12 @@ fn contact_settings() -> ContactSettings {
 /// in the first Newton step.
 const INITIAL_OVERLAP: f64 = 1e-4;
 
-/// Skin faces low enough to touch the seat (all corners below `z = 60 mm`);
+/// Skin faces that may touch the seat (all corners below `z = 120 mm`, three
+/// quarters of the thigh thickness: a lower cap would bound the contact
+/// area by construction);
 /// the rest of the skin never reaches it and only costs contact checks.
 fn seat_side_skin(mesh: &Mesh) -> Vec<super::mesh::Face> {
-    let low = |f: &super::mesh::Face| mesh.face_nodes(*f).iter().all(|&n| mesh.nodes[n].z < 0.06);
+    let low = |f: &super::mesh::Face| mesh.face_nodes(*f).iter().all(|&n| mesh.nodes[n].z < 0.12);
     mesh.face_sets["skin"].iter().copied().filter(low).collect()
 }
 

@@ -89,12 +89,18 @@ fn buttocks_on_rigid_plane() {
 
 /// Thesis Fig. 5.7 (reference model, soft vs rigid seat): on the foam the
 /// maximum pressure drops (to 39 % in the thesis) and the contact area grows
-/// (to 123 %). Slow: two solves.
+/// (to 123 %). Slow: two solves. Fails at present (25 mm): the peak drops
+/// to 41 %, but the contact area stays at the flat bottom terrace of the
+/// voxel skin (969 cm² on both seats), and the contact-force readout on the
+/// deformable master exceeds the carried weight by 0.7 %.
 #[test]
 #[ignore]
 fn foam_cushion_lowers_peak_pressure_and_spreads_contact() {
     let rigid = solve_and_check("rigid plane 25 mm", &case(Seat::RigidPlane, 0.025));
-    let foam = solve_and_check("foam cushion 25 mm", &case(Seat::thesis_cushion(16), 0.025));
+    let foam = solve_and_check(
+        "foam cushion 25 mm",
+        &case(Seat::parameter_study_cushion(), 0.025),
+    );
     eprintln!(
         "foam / rigid: max p {:.0} %, mean p {:.0} %, area {:.0} %",
         100.0 * foam.max_pressure / rigid.max_pressure,
