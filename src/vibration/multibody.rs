@@ -576,6 +576,10 @@ impl System {
         let merit = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
         let mut r = self.static_residual(y, memory, loads, &mut dy);
         for _ in 0..NEWTON_ITERATIONS {
+            // f64::max skips NaN, so a blown-up settling would look converged.
+            if let Some(i) = r.iter().chain(y.iter()).position(|v| !v.is_finite()) {
+                return Err(format!("settling became non-finite (component {i}); the occupant or seat is unstable at these parameters"));
+            }
             if norm(&r) < STATIC_TOLERANCE_N {
                 return Ok(norm(&r));
             }

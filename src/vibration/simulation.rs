@@ -274,6 +274,16 @@ mod tests {
     }
 
     #[test]
+    fn a_blown_up_settling_is_refused_not_reported_as_converged() {
+        let sim = settled("rigid_seat.xml");
+        let system = &sim.occupant.system;
+        let (mut y, mut memory) = (sim.settled.clone(), sim.memory.clone());
+        y[0] = f64::NAN;
+        let err = system.settle(&mut y, &mut memory, 0.01).unwrap_err();
+        assert!(err.contains("non-finite"), "{err}");
+    }
+
+    #[test]
     fn static_compression_decreases_from_lumbar_to_cervical_spine() {
         let sim = settled("rigid_seat.xml");
         let axial: Vec<f64> = (0..spinal_levels().count()).map(|i| sim.spinal_load(i)[1]).collect();
