@@ -2,7 +2,7 @@
 //! seat, then integrate under floor motion and report what the accelerometers,
 //! the spine and the seat mounting see.
 
-use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads};
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads, System};
 use super::occupant::{Configuration, SeatedOccupant};
 use super::planar::Vec2;
 use super::seat::SeatData;
@@ -29,6 +29,8 @@ pub struct SeatedVibration {
     pub seat_surface_acc_z_at_step_start: f64,
     /// Largest static residual force after settling (N).
     pub settling_residual_n: f64,
+    /// See `stable_step`; fixed once the model is built.
+    stable_step_s: f64,
 }
 
 /// Settling time allowed before Newton's method takes over (s).
@@ -50,7 +52,21 @@ impl SeatedVibration {
         let system = &occupant.system;
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
-        let mut sim = SeatedVibration { occupant, settled: y.clone(), y, memory, input: FloorInput::default(), integrator, dy, loads, pelvis_acc_z_at_step_start: 0.0, seat_surface_acc_z_at_step_start: 0.0, settling_residual_n };
+        let stable_step_s = stable_step(system);
+        let mut sim = SeatedVibration {
+            occupant,
+            settled: y.clone(),
+            y,
+            memory,
+            input: FloorInput::default(),
+            integrator,
+            dy,
+            loads,
+            pelvis_acc_z_at_step_start: 0.0,
+            seat_surface_acc_z_at_step_start: 0.0,
+            settling_residual_n,
+            stable_step_s,
+        };
         sim.update_outputs();
         Ok(sim)
     }
@@ -74,58 +90,25 @@ impl SeatedVibration {
         occupant.system.settle_robustly(y, memory, SETTLING_S)
     }
 
-    /// The largest step RK4 stays stable with: `|λ h|` within its stability
-    /// region for the fastest bushing mode, whose eigenvalue has modulus `ω`
-    /// when underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal
-    /// joints doubles stiffness and damping for its highest mode).
+    /// The largest step RK4 stays stable with (asked at every communication step).
     pub fn stable_step(&self) -> f64 {
-        let s = &self.occupant.system;
-        let fastest = s
-            .bushings
-            .iter()
-            .flat_map(|b| {
-                let inv_mass = 1.0 / s.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].mass_kg);
-                let inv_inertia = 1.0 / s.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].inertia_kg_m2);
-                (0..3).map(move |i| {
-                    let inv = if i < 2 { inv_mass } else { inv_inertia };
-                    let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
-                    if sigma > omega {
-                        sigma + (sigma * sigma - omega * omega).sqrt()
-                    } else {
-                        omega
-                    }
-                })
-            })
-            .fold(0.0, f64::max);
-        RK4_STABLE / fastest
+        self.stable_step_s
     }
 
     /// Advance by `h` with the floor input `input + rate·τ`.
     pub fn step(&mut self, h: f64, input: FloorInput, rate: FloorInput) -> Result<(), String> {
         let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
         let system = &self.occupant.system;
-        let pelvis = self.occupant.pelvis;
-        let pelvis_state: [f64; 4] = system.dof_of(pelvis).map(|i| [self.y[i], self.y[i + 1], self.y[system.n_dof() + i], self.y[system.n_dof() + i + 1]]).unwrap_or_default();
         let pitch_rate = self.y[2 * system.n_dof() + 1];
         self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory);
-        self.pelvis_acc_z_at_step_start = self.pelvis_acc_z_from(pelvis_state, pitch_rate, &input);
         let (k1, start) = self.integrator.first_stage();
+        self.pelvis_acc_z_at_step_start = system.point_acceleration_in(start, pitch_rate, k1, &input, self.occupant.pelvis, Vec2::zeros()).y;
         self.seat_surface_acc_z_at_step_start = system.interface_acceleration_z(start, pitch_rate, k1, &input, self.occupant.ischial_tuberosity, &self.memory.d_max);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
         self.input = at(h);
         Ok(())
-    }
-
-    /// The pelvis's vertical acceleration from its state before the step and the
-    /// first stage of the step.
-    fn pelvis_acc_z_from(&self, [x, z, vx, vz]: [f64; 4], pitch_rate: f64, input: &FloorInput) -> f64 {
-        let system = &self.occupant.system;
-        let (nv, i) = (system.n_dof(), system.dof_of(self.occupant.pelvis).expect("the pelvis is free"));
-        let (k1, _) = self.integrator.first_stage();
-        let frame = system.frame_acceleration(input, pitch_rate, Vec2::new(x, z), Vec2::new(vx, vz));
-        (Vec2::new(k1[nv + i], k1[nv + i + 1]) + frame).y
     }
 
     /// Evaluate the loads and accelerations the output functions report; call
@@ -218,6 +201,31 @@ impl SeatedVibration {
         self.update_outputs();
         Ok(())
     }
+}
+
+/// The largest step RK4 stays stable with: `|λ h|` within its stability
+/// region for the fastest bushing mode, whose eigenvalue has modulus `ω` when
+/// underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal joints
+/// doubles stiffness and damping for its highest mode).
+fn stable_step(s: &System) -> f64 {
+    let fastest = s
+        .bushings
+        .iter()
+        .flat_map(|b| {
+            let inv_mass = 1.0 / s.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].mass_kg);
+            let inv_inertia = 1.0 / s.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].inertia_kg_m2);
+            (0..3).map(move |i| {
+                let inv = if i < 2 { inv_mass } else { inv_inertia };
+                let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
+                if sigma > omega {
+                    sigma + (sigma * sigma - omega * omega).sqrt()
+                } else {
+                    omega
+                }
+            })
+        })
+        .fold(0.0, f64::max);
+    RK4_STABLE / fastest
 }
 
 #[cfg(test)]
