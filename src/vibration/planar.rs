@@ -5,8 +5,7 @@ pub type Vec2 = nalgebra::Vector2<f64>;
 
 /// Local (x, z) of a body at `angle` to the axes of the frame it lives in.
 pub fn rotate(angle: f64, v: Vec2) -> Vec2 {
-    let (s, c) = angle.sin_cos();
-    Vec2::new(c * v.x + s * v.y, -s * v.x + c * v.y)
+    Rotation::new(angle).apply(v)
 }
 
 /// A rotation about +y kept as its cosine and sine, so that many points can
