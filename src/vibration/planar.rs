@@ -84,9 +84,12 @@ mod tests {
     fn cached_rotations_match_the_angle_form() {
         let v = Vec2::new(0.3, -0.7);
         let (a, b) = (0.4, -1.1);
-        assert!((Rotation::new(a).apply(v) - rotate(a, v)).norm() < 1e-15);
-        assert!((Rotation::new(a).inverse_apply(v) - rotate(-a, v)).norm() < 1e-15);
-        assert!((Rotation::new(a).then(Rotation::new(b)).apply(v) - rotate(a + b, v)).norm() < 1e-15);
+        // The rotation matrix about +y acting on (x, z), written out.
+        let matrix = |t: f64| nalgebra::Matrix2::new(t.cos(), t.sin(), -t.sin(), t.cos());
+        assert!((Rotation::new(a).apply(v) - matrix(a) * v).norm() < 1e-15);
+        assert!((Rotation::new(a).inverse_apply(v) - matrix(-a) * v).norm() < 1e-15);
+        assert!((Rotation::new(a).then(Rotation::new(b)).apply(v) - matrix(a + b) * v).norm() < 1e-15);
+        assert!((rotate(a, v) - matrix(a) * v).norm() < 1e-15);
     }
 
     #[test]
