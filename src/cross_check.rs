@@ -5,9 +5,8 @@
 //! under `fmus/2.0/cs/<platform>/seatcomfort/<version>/<model>/`.
 
 use crate::analysis::shaker::{InputBetweenSteps, FLOOR_ACCELERATION};
-use crate::analysis::{ShakerTest, Sweep, TimeSeries};
+use crate::analysis::{csv, ShakerTest, Sweep, TimeSeries};
 use crate::importer::Fmu;
-use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -34,23 +33,20 @@ pub fn write(fmu_path: &Path, model_identifier: &str, root: &Path) -> Result<Pat
     // the value over the step; the reference does the same.
     test.between_steps = InputBetweenSteps::Held;
     let record = test.run(&instance)?;
-    let put = |name: &str, text: String| fs::write(dir.join(name), text).map_err(|e| format!("{name}: {e}"));
+    let put = |name: &str, bytes: Vec<u8>| fs::write(dir.join(name), bytes).map_err(|e| format!("{name}: {e}"));
     fs::copy(fmu_path, dir.join(format!("{model_identifier}.fmu"))).map_err(|e| format!("copy FMU: {e}"))?;
-    put(&format!("{model_identifier}_in.csv"), table(&record, &[FLOOR_ACCELERATION]))?;
-    put(&format!("{model_identifier}_ref.csv"), table(&record, &OUTPUTS))?;
-    put(&format!("{model_identifier}_ref.opt"), format!("StartTime, 0.0\nStopTime, {DURATION_S}\nStepSize, {STEP_S}\nRelTol, 1e-4\n"))?;
-    put("ReadMe.md", readme(model_identifier))?;
+    put(&format!("{model_identifier}_in.csv"), table(&record, &[FLOOR_ACCELERATION])?)?;
+    put(&format!("{model_identifier}_ref.csv"), table(&record, &OUTPUTS)?)?;
+    put(&format!("{model_identifier}_ref.opt"), format!("StartTime, 0.0\nStopTime, {DURATION_S}\nStepSize, {STEP_S}\nRelTol, 1e-4\n").into_bytes())?;
+    put("ReadMe.md", readme(model_identifier).into_bytes())?;
     Ok(dir)
 }
 
 /// `time` then the named columns, as the convention's CSV.
-fn table(record: &TimeSeries, names: &[&str]) -> String {
-    let mut out = format!("\"time\",{}\n", names.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(","));
-    let columns: Vec<&[f64]> = names.iter().map(|n| record.column(n).expect("recorded")).collect();
-    for (k, t) in record.time_s.iter().enumerate() {
-        let _ = writeln!(out, "{t},{}", columns.iter().map(|c| c[k].to_string()).collect::<Vec<_>>().join(","));
-    }
-    out
+fn table(record: &TimeSeries, names: &[&str]) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    csv::write_columns(&mut out, record, "time", names).map_err(|e| e.to_string())?;
+    Ok(out)
 }
 
 fn readme(model_identifier: &str) -> String {

@@ -12,9 +12,19 @@ fn write_row(out: &mut dyn Write, cells: impl Iterator<Item = String>) -> io::Re
 
 /// `time_s` and one column per recorded signal.
 pub fn write_time_series(out: &mut dyn Write, series: &TimeSeries) -> io::Result<()> {
-    write_row(out, std::iter::once("time_s".to_string()).chain(series.names.iter().cloned()))?;
+    let names: Vec<&str> = series.names.iter().map(String::as_str).collect();
+    write_columns(out, series, "time_s", &names)
+}
+
+/// The time under `time_header`, then the recorded signals `names`.
+pub fn write_columns(out: &mut dyn Write, series: &TimeSeries, time_header: &str, names: &[&str]) -> io::Result<()> {
+    let columns = names
+        .iter()
+        .map(|n| series.column(n).map_err(|e| io::Error::new(io::ErrorKind::InvalidInput, e)))
+        .collect::<io::Result<Vec<&[f64]>>>()?;
+    write_row(out, std::iter::once(time_header.to_string()).chain(names.iter().map(|n| n.to_string())))?;
     for (k, t) in series.time_s.iter().enumerate() {
-        write_row(out, std::iter::once(t.to_string()).chain(series.columns.iter().map(|c| c[k].to_string())))?;
+        write_row(out, std::iter::once(t.to_string()).chain(columns.iter().map(|c| c[k].to_string())))?;
     }
     Ok(())
 }
