@@ -1,6 +1,6 @@
 """The multibody occupant (occupant.model = multibody) driven by FMPy."""
 
-import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -39,18 +39,16 @@ def test_vertical_sine_moves_the_occupant_and_results_are_finite(vibration_fmu):
 
 
 @pytest.fixture(scope="module")
-def sweep(tmp_path_factory):
-    """The thesis 3.2 reference sweep as the project's CLI writes it."""
+def sweep():
+    """The thesis 3.2 reference sweep as the project's CLI writes it (tools/reference_sweep.py)."""
     from conftest import REPOSITORY
-    path = tmp_path_factory.mktemp("sweep") / "sweep.csv"
-    subprocess.run([str(REPOSITORY / "target" / "release" / "seatcomfort"), "sweep", "--out", str(path)], check=True)
-    return np.genfromtxt(path, delimiter=",", names=True)
+    sys.path.insert(0, str(REPOSITORY / "tools"))
+    from reference_sweep import reference_sweep
+    return reference_sweep()
 
 
-def shake(fmu, seat, sweep):
-    from signals import input_table
-    t = sweep["time"]
-    signal = input_table("floor.acc_z", t, sweep["flooracc_z"])
+def shake(fmu, seat, signal):
+    t = signal["time"]
     names = ["pelvis.acc_z", "head.acc_z", "spine.L3L4.force_z"]
     result = simulate_fmu(fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS[seat]}, input=signal,
                           output=names, stop_time=60.0, output_interval=0.005)
