@@ -37,8 +37,9 @@
 //!   plane) written as a ccx input deck from the same mesh, solved by both,
 //!   contact force, contact nodes and displacement field compared;
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
-//!   prescribed-displacement predictor, faer sparse Cholesky (LU when the
-//!   tangent is unsymmetric or indefinite, symbolic factorizations reused),
+//!   prescribed-displacement predictor, faer sparse `L D Lᵀ` of the
+//!   tangent's symmetric part preconditioning GMRES (LU as the fallback;
+//!   symbolic factorizations reused),
 //!   residual line search, adaptive load stepping and a
 //!   [`solver::SolveError`] instead of panics.
 //!

@@ -7,7 +7,7 @@
 //!    prescribed-displacement increment entering the right-hand side as
 //!    `−K_fp Δu_p` (instead of jumping the constrained nodes, which could
 //!    invert the elements next to them);
-//! 2. Newton iterations with a sparse direct solve (Cholesky, LU fallback)
+//! 2. Newton iterations with a sparse direct solve (`L D Lᵀ`-preconditioned GMRES, LU fallback)
 //!    and a backtracking line search on the residual norm;
 //! 3. convergence when both the free-DOF residual and the iterate
 //!    correction are small relative to the force level and to the
@@ -127,6 +127,8 @@ pub struct StepReport {
     /// Newton iterations, summed over augmentation passes.
     pub iterations: usize,
     pub augmentations: usize,
+    /// Solves with an unsymmetric tangent (sliding friction).
+    pub unsymmetric_solves: usize,
     /// Solves that fell back to LU.
     pub lu_solves: usize,
 }
@@ -162,6 +164,7 @@ struct Work<'a, 'b> {
     f_ext: Vec<f64>,
     residual: Vec<f64>,
     tangent: SparseMatrix,
+    unsymmetric_solves: usize,
     lu_solves: usize,
 }
 
@@ -188,6 +191,7 @@ impl NewtonSolver {
             f_ext: model.external_force().map_err(SolveError::Load)?,
             residual: vec![0.0; ndof],
             tangent: model.sparsity(&couplings),
+            unsymmetric_solves: 0,
             lu_solves: 0,
         };
         let mut u = vec![0.0; ndof];
@@ -201,6 +205,7 @@ impl NewtonSolver {
                 lambda + step
             };
             work.lu_solves = 0;
+            work.unsymmetric_solves = 0;
             match self.increment(&mut work, &u, target) {
                 Ok((u_new, iterations, augmentations)) => {
                     u = u_new;
@@ -212,6 +217,7 @@ impl NewtonSolver {
                         lambda,
                         iterations,
                         augmentations,
+                        unsymmetric_solves: work.unsymmetric_solves,
                         lu_solves: work.lu_solves,
                     });
                     if iterations <= self.options.easy_iterations * (augmentations + 1) {
@@ -318,6 +324,7 @@ impl NewtonSolver {
                 .solve(&work.tangent, symmetric, &mut delta)
                 .map_err(IncrementFailure::LinearSolve)?;
             work.lu_solves += usize::from(used == Factorization::Lu);
+            work.unsymmetric_solves += usize::from(!symmetric);
             if predictor {
                 delta.iter_mut().zip(&d).for_each(|(x, di)| *x += di);
             }

@@ -114,6 +114,24 @@ impl SparseMatrix {
         }
     }
 
+    /// Stored values, column by column.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// For every stored entry `(row, col)`, the storage index of `(col, row)`
+    /// (the pattern is structurally symmetric).
+    pub fn transpose_positions(&self) -> Vec<usize> {
+        let mut out = Vec::with_capacity(self.nnz());
+        for col in 0..self.dim() {
+            for p in self.symbolic.col_range(col) {
+                let row = self.symbolic.row_indices()[p];
+                out.push(self.position(col, row).expect("structurally symmetric pattern"));
+            }
+        }
+        out
+    }
+
     pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
         self.symbolic.as_ref()
     }

@@ -386,10 +386,10 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
         .map(|&n| sol.u[3 * n])
         .fold(f64::MAX, f64::min);
     eprintln!(
-        "slip: friction {:.6} N (μN = {:.6} N), base slid ≥ {base_slide:.3e} m, LU solves {}",
+        "slip: friction {:.6} N (μN = {:.6} N), base slid ≥ {base_slide:.3e} m, unsymmetric solves {}",
         -force[0],
         mu * normal,
-        sol.steps.iter().map(|s| s.lu_solves).sum::<usize>()
+        sol.steps.iter().map(|s| s.unsymmetric_solves).sum::<usize>()
     );
     assert!(results.iter().all(|r| r.slid && r.pressure > 0.0));
     // Slip directions have a small y part (|t_y| ≲ 10⁻² |t_x|), hence 10⁻⁴.
@@ -399,7 +399,7 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
     );
     assert!(base_slide > 0.5e-3);
     assert!(
-        sol.steps.iter().any(|s| s.lu_solves > 0),
+        sol.steps.iter().any(|s| s.unsymmetric_solves > 0),
         "sliding tangent is unsymmetric"
     );
 }

@@ -1,37 +1,69 @@
-//! Sparse direct solve of the Newton system with faer: Cholesky (LLᵀ) for a
-//! symmetric positive definite tangent, LU when the tangent is unsymmetric
-//! (sliding friction) or not positive definite (instability, contact
-//! release). Symbolic factorizations depend only on the pattern, so each is
-//! computed once and reused by every iteration and load step.
+//! Sparse direct solve of the Newton system with faer. The tangent is
+//! factored as `L D Lᵀ` of its symmetric part `(K + Kᵀ)/2` (supernodal,
+//! AMD ordering, no pivoting: the contact and rigid-load terms make it
+//! indefinite, and sliding friction makes `K` unsymmetric); GMRES on the
+//! full `K`, preconditioned by that factor, then gives the Newton step. LU
+//! of `K` is the fallback when GMRES does not converge (a large unsymmetric
+//! part or a broken-down pivot). Its cost is the reason: faer's LU orders
+//! columns for `KᵀK` (COLAMD) and takes ≈ 1 s on the 25 mm seated model
+//! (14 826 DOF), the symmetric factorization on AMD's ordering 0.14 s and
+//! the GMRES iterations 0.05–0.25 s. Symbolic factorizations depend
+//! only on the pattern, so each is computed once and reused by every
+//! iteration and load step.
 
 use crate::pressure::assembly::SparseMatrix;
-use faer::sparse::linalg::solvers::{Cholesky, Lu, SpSolver, SymbolicCholesky, SymbolicLu};
-use faer::Side;
+use faer::dyn_stack::{GlobalPodBuffer, PodStack};
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, LdltRef, SymbolicCholesky, SymmetricOrdering,
+};
+use faer::sparse::linalg::solvers::{Lu, SpSolver, SymbolicLu};
+use faer::sparse::SparseColMatRef;
+use faer::{Conj, Parallelism, Side};
 
 /// Which factorization a solve used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Factorization {
-    Cholesky,
+    /// `L D Lᵀ` of the symmetric part, refined against `K`.
+    SymmetricPart,
     Lu,
 }
 
+/// GMRES iterations before falling back to LU; each costs one triangular
+/// solve pair and one product with `K`.
+const MAX_KRYLOV: usize = 40;
+/// GMRES stops at `‖b − K x‖ ≤ KRYLOV_TOLERANCE ‖b‖`: an inexact Newton
+/// step whose error is far below the Newton tolerances' effect.
+const KRYLOV_TOLERANCE: f64 = 1e-6;
+
 #[derive(Default)]
 pub struct LinearSolver {
-    cholesky: Option<SymbolicCholesky<usize>>,
+    symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
 }
 
+/// The symbolic `L D Lᵀ` of a pattern and the buffers of its numeric
+/// factorizations.
+struct SymmetricPart {
+    symbolic: SymbolicCholesky<usize>,
+    /// Storage index of the transposed entry of every stored entry.
+    transpose: Vec<usize>,
+    averaged: Vec<f64>,
+    factor: Vec<f64>,
+    stack: GlobalPodBuffer,
+}
+
 impl LinearSolver {
-    /// Solves `k x = b` in place of `b`; `symmetric` says whether Cholesky
-    /// may be tried. A non-finite result is an error.
+    /// Solves `k x = b` in place of `b`; `symmetric` says whether `k` is
+    /// known to be symmetric (no averaging needed). A non-finite result is
+    /// an error.
     pub fn solve(
         &mut self,
         k: &SparseMatrix,
         symmetric: bool,
         b: &mut [f64],
     ) -> Result<Factorization, String> {
-        let used = if symmetric && self.try_cholesky(k, b)? {
-            Factorization::Cholesky
+        let used = if self.solve_symmetric_part(k, symmetric, b)? {
+            Factorization::SymmetricPart
         } else {
             self.solve_lu(k, b)?;
             Factorization::Lu
@@ -45,22 +77,29 @@ impl LinearSolver {
         }
     }
 
-    /// `Ok(false)` (and `b` untouched) when the matrix is not positive definite.
-    fn try_cholesky(&mut self, k: &SparseMatrix, b: &mut [f64]) -> Result<bool, String> {
-        if self.cholesky.is_none() {
-            let symbolic = SymbolicCholesky::try_new(k.symbolic(), Side::Lower)
-                .map_err(|e| format!("symbolic Cholesky: {e:?}"))?;
-            self.cholesky = Some(symbolic);
+    /// `Ok(false)` (and `b` untouched) when refinement does not converge.
+    fn solve_symmetric_part(
+        &mut self,
+        k: &SparseMatrix,
+        symmetric: bool,
+        b: &mut [f64],
+    ) -> Result<bool, String> {
+        if self.symmetric.is_none() {
+            self.symmetric = Some(SymmetricPart::new(k)?);
         }
-        let symbolic = self.cholesky.clone().expect("set above");
-        match Cholesky::try_new_with_symbolic(symbolic, k.as_faer(), Side::Lower) {
-            Ok(llt) => {
-                llt.solve_in_place(faer::col::from_slice_mut(b));
-                Ok(true)
-            }
-            Err(faer::sparse::linalg::CholeskyError::NotPositiveDefinite) => Ok(false),
-            Err(e) => Err(format!("Cholesky: {e:?}")),
+        let part = self.symmetric.as_mut().expect("set above");
+        part.factorize(k, symmetric);
+        let mut x = vec![0.0; b.len()];
+        let converged = gmres(
+            |v, out| k.mul_vec(v, out),
+            |v| part.solve_in_place(v),
+            b,
+            &mut x,
+        );
+        if converged {
+            b.copy_from_slice(&x);
         }
+        Ok(converged)
     }
 
     fn solve_lu(&mut self, k: &SparseMatrix, b: &mut [f64]) -> Result<(), String> {
@@ -86,19 +125,161 @@ impl LinearSolver {
     }
 }
 
+impl SymmetricPart {
+    fn new(k: &SparseMatrix) -> Result<Self, String> {
+        let symbolic = factorize_symbolic_cholesky(
+            k.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            Default::default(),
+        )
+        .map_err(|e| format!("symbolic LDLT: {e:?}"))?;
+        let factor_req = symbolic
+            .factorize_numeric_ldlt_req::<f64>(false, Parallelism::None)
+            .and_then(|r| r.try_or(symbolic.solve_in_place_req::<f64>(1)?))
+            .map_err(|e| format!("LDLT workspace: {e:?}"))?;
+        let transpose = k.transpose_positions();
+        Ok(Self {
+            factor: vec![0.0; symbolic.len_values()],
+            averaged: vec![0.0; k.nnz()],
+            stack: GlobalPodBuffer::new(factor_req),
+            symbolic,
+            transpose,
+        })
+    }
+
+    /// `L D Lᵀ` of `(K + Kᵀ)/2` (only its lower triangle is read).
+    fn factorize(&mut self, k: &SparseMatrix, symmetric: bool) {
+        let values = k.values();
+        if symmetric {
+            self.averaged.copy_from_slice(values);
+        } else {
+            for (p, a) in self.averaged.iter_mut().enumerate() {
+                *a = 0.5 * (values[p] + values[self.transpose[p]]);
+            }
+        }
+        let averaged = SparseColMatRef::new(k.symbolic(), self.averaged.as_slice());
+        self.symbolic.factorize_numeric_ldlt::<f64>(
+            &mut self.factor,
+            averaged,
+            Side::Lower,
+            Default::default(),
+            Parallelism::None,
+            PodStack::new(&mut self.stack),
+        );
+    }
+
+    fn solve_in_place(&mut self, x: &mut [f64]) {
+        LdltRef::<'_, usize, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+            Conj::No,
+            faer::col::from_slice_mut(x).as_2d_mut(),
+            Parallelism::None,
+            PodStack::new(&mut self.stack),
+        );
+    }
+}
+
+/// Right-preconditioned GMRES (no restart) for `K x = b` from `x = 0`:
+/// `apply(v, out)` is `out = K v`, `precondition(v)` replaces `v` by
+/// `M⁻¹ v`. With `M` the symmetric part, `K M⁻¹` is the identity plus the
+/// few soft modes where the unsymmetric part dominates, which a stationary
+/// refinement would amplify and GMRES removes in a few iterations. `true`
+/// when the tolerance was reached within [`MAX_KRYLOV`] iterations.
+fn gmres(
+    apply: impl Fn(&[f64], &mut [f64]),
+    mut precondition: impl FnMut(&mut [f64]),
+    b: &[f64],
+    x: &mut [f64],
+) -> bool {
+    let b_norm = norm(b);
+    if b_norm == 0.0 {
+        x.fill(0.0);
+        return true;
+    }
+    let n = b.len();
+    let mut basis: Vec<Vec<f64>> = vec![b.iter().map(|v| v / b_norm).collect()];
+    let mut preconditioned: Vec<Vec<f64>> = Vec::new();
+    // Hessenberg columns after the Givens rotations, rotations, and the
+    // rotated right-hand side g (|g[j]| is the residual norm after j steps).
+    let mut h: Vec<Vec<f64>> = Vec::new();
+    let mut rotations: Vec<(f64, f64)> = Vec::new();
+    let mut g = vec![b_norm];
+    let mut w = vec![0.0; n];
+    for j in 0..MAX_KRYLOV {
+        let mut z = basis[j].clone();
+        precondition(&mut z);
+        apply(&z, &mut w);
+        preconditioned.push(z);
+        let mut column = Vec::with_capacity(j + 2);
+        for v in &basis {
+            let hij = dot(&w, v);
+            w.iter_mut().zip(v).for_each(|(wi, vi)| *wi -= hij * vi);
+            column.push(hij);
+        }
+        let w_norm = norm(&w);
+        column.push(w_norm);
+        for (i, &(c, s)) in rotations.iter().enumerate() {
+            let (a, b) = (column[i], column[i + 1]);
+            column[i] = c * a + s * b;
+            column[i + 1] = -s * a + c * b;
+        }
+        let (a, b) = (column[j], column[j + 1]);
+        let r = a.hypot(b);
+        if !r.is_finite() || r == 0.0 {
+            return false;
+        }
+        let (c, s) = (a / r, b / r);
+        column[j] = r;
+        column[j + 1] = 0.0;
+        rotations.push((c, s));
+        g.push(-s * g[j]);
+        g[j] *= c;
+        h.push(column);
+        let residual = g[j + 1].abs();
+        if residual <= KRYLOV_TOLERANCE * b_norm || w_norm == 0.0 {
+            // Back substitution for the coefficients y, then x = Σ y_i z_i.
+            let mut y = vec![0.0; j + 1];
+            for i in (0..=j).rev() {
+                let sum: f64 = (i + 1..=j).map(|l| h[l][i] * y[l]).sum();
+                y[i] = (g[i] - sum) / h[i][i];
+            }
+            x.fill(0.0);
+            for (yi, z) in y.iter().zip(&preconditioned) {
+                x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += yi * zi);
+            }
+            return x.iter().all(|v| v.is_finite());
+        }
+        basis.push(w.iter().map(|v| v / w_norm).collect());
+    }
+    false
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// 6 × 6 system over two nodes, `a(p, q)` dense.
-    fn matrix(a: impl Fn(usize, usize) -> f64) -> SparseMatrix {
-        let mut k = SparseMatrix::with_node_groups(2, [&[0usize, 1][..]]);
-        k.add_node_block(&[0, 1], a);
+    /// Dense `3n × 3n` system over `n` nodes, `a(p, q)`.
+    fn dense(n: usize, a: impl Fn(usize, usize) -> f64) -> SparseMatrix {
+        let nodes: Vec<usize> = (0..n).collect();
+        let mut k = SparseMatrix::with_node_groups(n, [&nodes[..]]);
+        k.add_node_block(&nodes, a);
         k
     }
 
+    fn matrix(a: impl Fn(usize, usize) -> f64) -> SparseMatrix {
+        dense(2, a)
+    }
+
     fn residual(k: &SparseMatrix, x: &[f64], b: &[f64]) -> f64 {
-        let mut kx = vec![0.0; 6];
+        let mut kx = vec![0.0; b.len()];
         k.mul_vec(x, &mut kx);
         kx.iter()
             .zip(b)
@@ -106,19 +287,20 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
-    /// SPD → Cholesky; symmetric indefinite → LU fallback; unsymmetric →
-    /// LU; singular → error, never a NaN increment.
+    /// SPD, symmetric indefinite and unsymmetric → `L D Lᵀ` of the
+    /// symmetric part with GMRES; GMRES too slow → LU; singular → error,
+    /// never a NaN increment.
     #[test]
-    fn cholesky_with_lu_fallback() {
+    fn symmetric_part_with_lu_fallback() {
         let b: Vec<f64> = (0..6).map(|i| 1.0 + i as f64).collect();
         let coupling = |p: usize, q: usize| 0.1 / (1.0 + p as f64 + q as f64);
-        let cases: [(f64, bool, Factorization); 3] = [
-            (4.0, true, Factorization::Cholesky),
-            (-4.0, true, Factorization::Lu),
-            (4.0, false, Factorization::Lu),
+        let cases: [(f64, f64, Factorization); 3] = [
+            (4.0, 0.0, Factorization::SymmetricPart),
+            (-4.0, 0.0, Factorization::SymmetricPart),
+            (4.0, 8.0, Factorization::SymmetricPart),
         ];
-        for (diag3, symmetric, expected) in cases {
-            let skew = if symmetric { 0.0 } else { 0.3 };
+        for (diag3, skew, expected) in cases {
+            let symmetric = skew == 0.0;
             let k = matrix(|p, q| {
                 let d = if p == q {
                     if p == 3 {
@@ -129,15 +311,27 @@ mod tests {
                 } else {
                     0.0
                 };
-                d + coupling(p, q) + if p < q { skew } else { 0.0 }
+                d + coupling(p, q) + if p < q { skew } else if p > q { -skew } else { 0.0 }
             });
             let mut x = b.clone();
             let used = LinearSolver::default()
                 .solve(&k, symmetric, &mut x)
                 .unwrap();
             assert_eq!(used, expected);
-            assert!(residual(&k, &x, &b) < 1e-12);
+            assert!(residual(&k, &x, &b) < 1e-9, "{diag3} {skew}");
         }
+        // Skew-symmetric and regular (even order): the symmetric part is
+        // zero (faer's factor then acts as the identity) and GMRES needs more
+        // than MAX_KRYLOV iterations for 60 scattered eigenvalues.
+        let mut rng = crate::random::Rng::new(3);
+        let upper: Vec<f64> = (0..60 * 60).map(|_| rng.uniform() - 0.5).collect();
+        let entry = |p: usize, q: usize| upper[60 * p.min(q) + p.max(q)];
+        let skew = dense(20, |p, q| (q as f64 - p as f64).signum() * entry(p, q));
+        let b60: Vec<f64> = (0..60).map(|i| 1.0 + i as f64).collect();
+        let mut x = b60.clone();
+        let used = LinearSolver::default().solve(&skew, false, &mut x).unwrap();
+        assert_eq!(used, Factorization::Lu);
+        assert!(residual(&skew, &x, &b60) < 1e-9);
         let singular = matrix(|p, q| if p == q && p != 2 { 1.0 } else { 0.0 });
         let mut x = b.clone();
         assert!(LinearSolver::default()
