@@ -37,6 +37,16 @@ const USAGE: &str = "usage: seatcomfort <command>
                               export, then a seeded random search of the multibody occupant's tissue, muscle and spinal
                               factors (occupant.*_factor) against the Chapter 3-4 targets and 7.3 scores; prints every set
                               and the best (default 120 samples, seed 7)
+  pressure-response [--size MM]
+                              the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
+                              direct solves halfway between the samples, at MM mm (default 25)
+  pressure-sensitivity [--size MM]
+                              export, then thesis Table 6.3 (cushion width, depth, thickness, stiffness, friction) through
+                              ButtocksPressure.fmu at MM mm (default 25), next to the thesis
+  coupled [--size MM] [--out FILE]
+                              export, then the thesis sweep through HumanSeatVibration (multibody, car seat) driving
+                              ButtocksPressure with its seat acceleration: pressure, area and shear per frequency band;
+                              time series in FILE (default: coupled.csv)
   calculix [--cells X,Y,Z] [--runs N] [--out DIR]
                               the FE solver and CalculiX (ccx, or $CCX) on one shared problem (tissue dome on a rigid
                               plane, TET10, default cells 8,8,6): results side by side, median run times of N runs
@@ -185,6 +195,77 @@ fn sensitivity() -> Result<(), String> {
             variant.name, ours[0], ours[1], ours[2], ours[3], thesis[0], thesis[1], thesis[2], thesis[3],
             percent(ours[0], base[0]), percent(thesis[0], thesis_base[0]), percent(ours[2], base[2]), percent(thesis[2], thesis_base[2]));
     }
+    Ok(())
+}
+
+/// Thesis Table 6.3 through the ButtocksPressure FMU at element size `size` (m).
+fn pressure_sensitivity(size: f64) -> Result<(), String> {
+    use seatcomfort::analysis::pressure_study::{self as study, METRICS, TABLE_6_3};
+    export(&repository().join("fmu"))?;
+    let fmu = Fmu::load(&repository().join("fmu/ButtocksPressure.fmu"))?;
+    let start = Instant::now();
+    let (reference, rows) = study::table_6_3(&fmu, &[("mesh.element_size", size)])?;
+    println!(
+        "Thesis Table 6.3 through ButtocksPressure.fmu ({:.0} mm mesh, {:.0} s): reference seat 480 x 550 x 60 mm, friction 0.3",
+        size * 1e3,
+        start.elapsed().as_secs_f64()
+    );
+    println!(
+        "reference: mean p {:.2} kPa, max p {:.2} kPa, area {:.0} cm2, shear max {:.2} / min {:.2} kPa, SPD {:.1} %",
+        reference[0] / 1e3,
+        reference[1] / 1e3,
+        reference[2] * 1e4,
+        reference[3] / 1e3,
+        reference[4] / 1e3,
+        reference[5] * 100.0
+    );
+    let header: Vec<String> = METRICS.iter().map(|(key, _)| format!("{key:>16}")).collect();
+    println!("{:>8} {}   (% of reference: ours / thesis)", "variant", header.join(" "));
+    for (row, variant) in rows.iter().zip(&TABLE_6_3) {
+        let cells: Vec<String> = row.percent.iter().zip(variant.thesis).map(|(o, t)| format!("{o:>9.0} / {t:>4.0}")).collect();
+        println!("{:>8} {}", row.label, cells.join(" "));
+    }
+    println!(
+        "mean |change|: thickness and stiffness {:.1} points, width, depth and friction {:.1} points",
+        study::mean_effect(&rows, &study::THICKNESS_AND_STIFFNESS),
+        study::mean_effect(&rows, &study::WIDTH_DEPTH_FRICTION)
+    );
+    Ok(())
+}
+
+/// HumanSeatVibration's seat acceleration driving ButtocksPressure under the
+/// thesis sweep; time series to `out` (CSV), frequency bands printed.
+fn coupled(size: f64, out: &Path) -> Result<(), String> {
+    use seatcomfort::analysis::coupled::{self, RECORDED};
+    export(&repository().join("fmu"))?;
+    let vibration = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
+    let pressure = Fmu::load(&repository().join("fmu/ButtocksPressure.fmu"))?;
+    let run = coupled::run(&vibration, &pressure, &[("mesh.element_size", size)])?;
+    let steps = run.time_s.len();
+    println!(
+        "thesis sweep, multibody occupant on the standard car seat -> ButtocksPressure ({:.0} mm mesh): initialization {:.1} s, \
+         {steps} steps in {:.3} s ({:.1} us per step)",
+        size * 1e3,
+        run.initialization_s,
+        run.stepping_s,
+        1e6 * run.stepping_s / steps as f64
+    );
+    let edges: Vec<f64> = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0].to_vec();
+    println!("{:>11} {:>14} {:>14} {:>14} {:>14} {:>16}", "band Hz", "max p range kPa", "area range cm2", "shear+ rng kPa", "shear- rng kPa", "rms dp/dt kPa/s");
+    for b in coupled::bands(&run, &edges) {
+        println!(
+            "{:>5.1}-{:<5.1} {:>14.2} {:>14.1} {:>14.2} {:>14.2} {:>16.1}",
+            b.f_low_hz, b.f_high_hz, b.range[0] / 1e3, b.range[1] * 1e4, b.range[2] / 1e3, b.range[3] / 1e3, b.max_pressure_rate_rms / 1e3
+        );
+    }
+    write(out, &|w| {
+        writeln!(w, "time,sweep_frequency_hz,seat.acc_z,{}", RECORDED.join(","))?;
+        (0..steps).try_for_each(|k| {
+            let values: Vec<String> = run.pressure.iter().map(|c| c[k].to_string()).collect();
+            writeln!(w, "{},{},{},{}", run.time_s[k], run.sweep_frequency_hz[k], run.seat_acc_z[k], values.join(","))
+        })
+    })?;
+    println!("wrote {}", out.display());
     Ok(())
 }
 
@@ -369,6 +450,48 @@ fn chapter5(size: f64, kind: ElementKind, out: &Path) -> Result<(), String> {
 }
 
 /// Median wall time and peak resident memory of the soft-cushion solve.
+/// The ButtocksPressure FMU's sampled response against direct solves.
+fn pressure_response(size: f64) -> Result<(), String> {
+    use seatcomfort::pressure::seated::response::{response_errors, ResponseRange};
+    use seatcomfort::pressure::seated::{Seat, SeatedCase};
+    let case = SeatedCase::reference(Seat::parameter_study_cushion(), size, ElementKind::Tet4);
+    let range = ResponseRange { acc_z: 4.0, samples_per_side: 1, tilt: 2f64.to_radians() };
+    let start = Instant::now();
+    let mut settled = case.settle().map_err(|e| e.to_string())?;
+    let settle_s = start.elapsed().as_secs_f64();
+    let (response, errors) = response_errors(&mut settled, range).map_err(|e| e.to_string())?;
+    println!(
+        "{:.0} mm: settled in {settle_s:.1} s; {} samples over +-{} m/s2 and the tilt slope; total {:.1} s",
+        size * 1e3,
+        response.acc_z.len(),
+        range.acc_z,
+        start.elapsed().as_secs_f64()
+    );
+    println!("acc_z m/s2  tilt deg  max p kPa (interp/solved)  mean p kPa  area cm2  shear max/min kPa  seat force N  map err");
+    for e in &errors {
+        let (i, s) = (&e.interpolated, &e.solved);
+        println!(
+            "{:9.2} {:9.2}  {:7.2}/{:7.2}  {:5.2}/{:5.2}  {:6.1}/{:6.1}  {:5.2}/{:5.2} {:5.2}/{:5.2}  {:6.1}/{:6.1}  {:5.1} %",
+            e.acc_z,
+            e.tilt.to_degrees(),
+            i.max_pressure / 1e3,
+            s.max_pressure / 1e3,
+            i.mean_pressure / 1e3,
+            s.mean_pressure / 1e3,
+            i.contact_area * 1e4,
+            s.contact_area * 1e4,
+            i.max_shear / 1e3,
+            s.max_shear / 1e3,
+            i.min_shear / 1e3,
+            s.min_shear / 1e3,
+            i.seat_force,
+            s.seat_force,
+            100.0 * e.map_error()
+        );
+    }
+    Ok(())
+}
+
 fn bench_fe(size: f64, repeats: usize) -> Result<(), String> {
     use seatcomfort::pressure::seated::{Seat, SeatedCase};
     let case = SeatedCase::reference(Seat::parameter_study_cushion(), size, ElementKind::Tet4);
@@ -416,6 +539,11 @@ fn main() -> ExitCode {
         Some("report") => report(&option(&args, "--out").map_or_else(|| repository().join("report"), PathBuf::from)),
         Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
+        Some("coupled") => millimetres(&args, 25.0).and_then(|size| {
+            coupled(size, &option(&args, "--out").map_or_else(|| repository().join("coupled.csv"), PathBuf::from))
+        }),
+        Some("pressure-sensitivity") => millimetres(&args, 25.0).and_then(pressure_sensitivity),
+        Some("pressure-response") => millimetres(&args, 25.0).and_then(pressure_response),
         Some("chapter5") => millimetres(&args, 25.0).and_then(|size| {
             let kind = if args.iter().any(|a| a == "--tet10") {
                 ElementKind::Tet10

@@ -6,16 +6,22 @@
 //! * [`frf`]: H₁ and coherence by Welch cross-spectra;
 //! * [`peaks`]: resonances and anti-resonances of |H|;
 //! * [`scores`]: the objective validation scores of §7.3;
+//! * [`coupled`]: the vibration FMU's seat acceleration driving the pressure
+//!   FMU under the swept sine;
+//! * [`pressure_study`]: the seat-pressure sensitivity study of §6.3 through
+//!   the ButtocksPressure FMU;
 //! * [`calibration`]: a seeded search of the occupant's tissue and muscle factors
 //!   against the Chapter 3–4 targets;
 //! * [`csv`] and [`plot`]: tables and SVG plots of the results;
 //! * here: the steady-state amplitude of a single sine test.
 
+pub mod coupled;
 pub mod csv;
 pub mod frf;
 pub mod calibration;
 pub mod peaks;
 pub mod plot;
+pub mod pressure_study;
 pub mod scores;
 pub mod shaker;
 pub mod sweep;

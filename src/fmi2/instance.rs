@@ -193,6 +193,9 @@ impl<M: FmuModel> Instance<M> {
         match (&var.access, value) {
             (Access::Real { set: Some(set), min, max, unit, .. }, Value::Real(v)) => {
                 check_real(var.name, v, *min, *max, unit)?;
+                if let Err(why) = self.model.check_real(var.value_reference, v) {
+                    return error(format!("{} = {v} {unit}: {why}", var.name));
+                }
                 Ok(Write::Real(*set, v))
             }
             (Access::Integer { set: Some(set), min, max, .. }, Value::Integer(v)) => {

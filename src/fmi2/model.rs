@@ -199,6 +199,12 @@ pub trait FmuModel: Clone + Send + 'static {
     /// of the step and change at `rates` over it.
     fn step(&mut self, h: f64, rates: &InputRates) -> Result<(), ModelError>;
 
+    /// A range check that depends on other values (the table's min/max are
+    /// checked before): `Err(why)` refuses the write with fmi2Error.
+    fn check_real(&self, _value_reference: u32, _value: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Recompute outputs after inputs or parameters changed (lazily, before a get).
     fn update_outputs(&mut self) {}
 

@@ -1,6 +1,7 @@
 //! One file per FMU: its variable table and the glue between physics and the FMI
 //! layer. This module lists them; one binary serves all, chosen by GUID.
 
+pub mod buttocks_pressure;
 pub mod human_seat_vibration;
 pub mod road;
 mod table;
@@ -35,6 +36,7 @@ pub const ALL: &[Registered] = &[
     register::<human_seat_vibration::HumanSeatVibration>(),
     register::<full_car::FullCar>(),
     register::<road::Road>(),
+    register::<buttocks_pressure::ButtocksPressure>(),
 ];
 
 /// A new instance of the FMU with this GUID.
@@ -97,7 +99,8 @@ mod tests {
         check_model::<human_seat_vibration::HumanSeatVibration>();
         check_model::<full_car::FullCar>();
         check_model::<road::Road>();
-        assert_eq!(ALL.len(), 3, "call check_model for every registered model");
+        check_model::<buttocks_pressure::ButtocksPressure>();
+        assert_eq!(ALL.len(), 4, "call check_model for every registered model");
     }
 
     #[test]

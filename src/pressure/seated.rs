@@ -21,6 +21,7 @@
 //! | lower leg + foot | 6.1 % of body mass per side, at the knee | Winter (2009) Table 4.1 |
 //! | friction skin–seat | 0.3 | thesis Ch. 6 reference seat |
 //! | soft cushion | 500 × 600 × 60 mm, 20 mm elements, `E = 0.2 MPa` ([`soft_cushion_foam`]), `ρ = 56.1 kg/m³` | thesis §5.3.2, §5.3.1 |
+//! | cushion placement | centred laterally, rear edge 240 mm behind the tuberosities ([`CUSHION_REAR_EDGE`]) | the Chapter 5 cushion centred 60 mm ahead of them |
 //! | cushion ν | 0 | not in the thesis; its MADYMO foam neglects Poisson effects (§5.3.1) |
 //! | tissue variation | `A1`, `A2` × 0.1 and × 10 | thesis §5.5 |
 //! | pelvis tilt | 5° backwards | thesis §5.6.3, Fig. 5.12 |
@@ -32,6 +33,7 @@
 
 pub mod chapter5;
 mod output;
+pub mod response;
 mod sensors;
 #[cfg(test)]
 mod tests;
@@ -51,10 +53,10 @@ use super::material::{
 };
 use super::mesh::{structured_box, ElementKind, Mesh, TISSUE_REGION};
 use super::rigid::{PointLoad, RigidBody, SphericalJoint};
-use super::solver::{NewtonSolver, SolveError, SolverOptions};
+use super::solver::{LoadState, NewtonSolver, SolveError, SolverOptions, StepReport};
 use nalgebra::Vector3;
 
-const GRAVITY: f64 = 9.81;
+pub const GRAVITY: f64 = 9.81;
 /// Soft-tissue Poisson ratio (thesis §5.2.3).
 const TISSUE_NU: f64 = 0.49;
 /// Head, arms and trunk: 67.8 % of body mass (Winter, *Biomechanics and
@@ -67,28 +69,75 @@ const TISSUE_DENSITY: f64 = 1000.0;
 /// Skin: linear elastic `E = 0.15 MPa`, `ν = 0.46`, `ρ = 1100 kg/m³`
 /// (thesis §5.2.3), here as St. Venant–Kirchhoff for large rotations.
 const SKIN: (f64, f64, f64) = (0.15e6, 0.46, 1100.0);
-/// Friction skin–seat (brief; the contact module's default).
-const FRICTION: f64 = 0.3;
+/// Friction skin–seat (thesis Ch. 6 reference seat).
+pub const FRICTION: f64 = 0.3;
 
 /// The seat under the buttocks.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Seat {
     /// Rigid horizontal plane `z = 0`.
     RigidPlane,
-    /// Flat block of [`soft_cushion_foam`] with its top at `z = 0`,
-    /// bottom fixed: `size` (m) and `cells` of the structured TET4 mesh.
-    FoamCushion { size: [f64; 3], cells: [usize; 3] },
+    /// Flat foam block with its top at `z = 0`, bottom fixed.
+    Cushion(Cushion),
 }
 
+/// A flat cushion block: structured TET4/TET10 mesh of cubes of about
+/// `element_size`, centred laterally under the pelvis, its rear edge at
+/// [`CUSHION_REAR_EDGE`] so that a deeper cushion reaches further under the
+/// thighs (as a seat's depth does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cushion {
+    /// Width (x), depth (y) and thickness (z) (m).
+    pub size: [f64; 3],
+    /// Largest cell edge of the block's mesh (m).
+    pub element_size: f64,
+    pub foam: Foam,
+    /// Factor on the foam's moduli (thesis §6.3: ×2 and ×0.5).
+    pub stiffness_factor: f64,
+}
+
+/// Cushion foam models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Foam {
+    /// The thesis's soft linear cushion, `E = 0.2 MPa` ([`soft_cushion_foam`]).
+    ThesisSoft,
+    /// A flexible PU seat foam with a buckling plateau
+    /// ([`Hyperfoam::seat_foam_default`]).
+    SeatFoam,
+}
+
+/// Rear edge of a cushion (m, y): 300 mm behind the tuberosities' 60 mm
+/// mark, where the thesis's 600 mm deep parameter-study cushion, centred
+/// there, ends.
+pub const CUSHION_REAR_EDGE: f64 = 0.06 - 0.3;
+
 impl Seat {
-    /// The thesis's parameter-study cushion (§5.3.2, Fig. 5.7 "soft
-    /// surface"): 500 × 600 mm, 60 mm thick, three layers of 20 mm elements,
-    /// of [`soft_cushion_foam`].
+    /// The thesis's Chapter 5 parameter-study cushion (§5.3.2, Fig. 5.7
+    /// "soft surface"): 500 × 600 mm, 60 mm thick, three layers of 20 mm
+    /// elements, of [`soft_cushion_foam`].
     pub fn parameter_study_cushion() -> Self {
-        Seat::FoamCushion {
+        Seat::Cushion(Cushion {
             size: [0.5, 0.6, 0.06],
-            cells: [25, 30, 3],
-        }
+            element_size: 0.02,
+            foam: Foam::ThesisSoft,
+            stiffness_factor: 1.0,
+        })
+    }
+}
+
+impl Cushion {
+    /// Cells of the block along x, y, z.
+    pub fn cells(&self) -> [usize; 3] {
+        self.size
+            .map(|l| ((l / self.element_size) * (1.0 - 1e-9)).ceil().max(1.0) as usize)
+    }
+
+    fn material(&self) -> Hyperfoam {
+        let base = match self.foam {
+            Foam::ThesisSoft => soft_cushion_foam(),
+            Foam::SeatFoam => Hyperfoam::seat_foam_default(),
+        };
+        base.scaled(self.stiffness_factor)
     }
 }
 
@@ -123,6 +172,10 @@ pub struct SeatedCase {
     /// Backward pelvis rotation about the lateral axis through the pelvis
     /// body centre (rad); the thesis compares 0° and 5° (§5.6.3, Fig. 5.12).
     pub pelvis_tilt_backward_rad: f64,
+    /// Coulomb friction coefficient skin–seat (thesis Ch. 6: 0.3).
+    pub friction: f64,
+    /// Young's modulus of the skin (Pa; thesis §5.2.3: 0.15 MPa).
+    pub skin_modulus: f64,
 }
 
 /// The solved fields: model, displacements (with the rigid-body DOFs),
@@ -143,6 +196,8 @@ pub struct SeatedResult {
     pub contact_area: f64,
     /// Total force the seat exerts on the body (N).
     pub contact_force: Vector3<f64>,
+    /// Centre of pressure on the seat, deformed `(x, y)` (m).
+    pub centre_of_pressure: [f64; 2],
     /// Where the largest pressure acts (reference position, m).
     pub max_pressure_at: Vector3<f64>,
     /// Largest element von Mises stress of the soft tissue within 40 mm
@@ -172,9 +227,9 @@ pub struct SeatedResult {
 /// Penalty and gap tolerance for the skin contact: `ε_N = 10⁸ Pa/m` makes
 /// the penalty gap 0.6 mm at the thesis's 57 kPa; the augmented Lagrangian
 /// passes bring it under 0.5 mm.
-fn contact_settings() -> ContactSettings {
+fn contact_settings(friction: f64) -> ContactSettings {
     ContactSettings {
-        friction: FRICTION,
+        friction,
         ..ContactSettings::new(1e8, 5e-4)
     }
 }
@@ -225,18 +280,19 @@ impl SeatedCase {
                 density: TISSUE_DENSITY,
             },
             Section {
-                material: Box::new(StVenantKirchhoff::new(SKIN.0, SKIN.1)),
+                material: Box::new(StVenantKirchhoff::new(self.skin_modulus, SKIN.1)),
                 density: SKIN.2,
             },
         ];
-        if let Seat::FoamCushion { size, cells } = self.seat {
-            let origin = Vector3::new(-size[0] / 2.0, 0.06 - size[1] / 2.0, seat_top - size[2]);
+        if let Seat::Cushion(cushion) = self.seat {
+            let size = cushion.size;
+            let origin = Vector3::new(-size[0] / 2.0, CUSHION_REAR_EDGE, seat_top - size[2]);
             mesh.append(
-                &structured_box(origin, size, cells, self.element_kind),
+                &structured_box(origin, size, cushion.cells(), self.element_kind),
                 "cushion/",
             );
             sections.push(Section {
-                material: Box::new(soft_cushion_foam()),
+                material: Box::new(cushion.material()),
                 density: 56.1, // thesis §5.3.1 soft cushion
             });
         }
@@ -246,12 +302,12 @@ impl SeatedCase {
                 normal: Vector3::z(),
                 travel: Vector3::zeros(),
             },
-            Seat::FoamCushion { .. } => Master::surface(&mesh, &mesh.face_sets["cushion/z+"]),
+            Seat::Cushion(_) => Master::surface(&mesh, &mesh.face_sets["cushion/z+"]),
         };
-        let contact = NodeToSurface::new(&mesh, &skin_faces, master, contact_settings());
+        let contact = NodeToSurface::new(&mesh, &skin_faces, master, contact_settings(self.friction));
         let mut model = Model::new(mesh, sections);
         model.gravity = Vector3::new(0.0, 0.0, -GRAVITY);
-        if matches!(self.seat, Seat::FoamCushion { .. }) {
+        if matches!(self.seat, Seat::Cushion(_)) {
             (0..3).for_each(|i| model.prescribe("cushion/z-", i, 0.0));
         }
         self.add_bones(&mut model);
@@ -269,6 +325,8 @@ impl SeatedCase {
             seat,
             tissue_stiffness_factor: 1.0,
             pelvis_tilt_backward_rad: 0.0,
+            friction: FRICTION,
+            skin_modulus: SKIN.0,
         }
     }
 
@@ -340,28 +398,32 @@ impl SeatedCase {
 
     /// Solves the case; the results and the fields behind them.
     pub fn solve_with_fields(&self) -> Result<(SeatedResult, SeatedFields), SolveError> {
+        let settled = self.settle()?;
+        let result = settled.result();
+        let fields = settled.into_fields();
+        Ok((result, fields))
+    }
+
+    /// Lets the occupant settle under gravity (load factor 1).
+    pub fn settle(&self) -> Result<Settled, SolveError> {
         let (model, mut contact) = self.build();
         let mut solver = NewtonSolver::new(SolverOptions {
             max_iterations: 30,
             ..Default::default()
         });
         let sol = solver.solve(&model, &mut [&mut contact])?;
-        let states = contact.results(&model.mesh.nodes, &sol.u, 1.0);
-        let fields = SeatedFields {
-            sensors: SensorMap::thesis_mat(&model.mesh.nodes, &sol.u, &states),
+        Ok(Settled {
+            case: self.clone(),
             model,
+            contact,
+            solver,
             u: sol.u,
-            contact: states,
-        };
-        let mut result = self.evaluate(&fields);
-        result.load_steps = sol.steps.len();
-        result.iterations = sol.steps.iter().map(|s| s.iterations).sum();
-        result.augmentations = sol.steps.iter().map(|s| s.augmentations).sum();
-        Ok((result, fields))
+            state: LoadState::FULL,
+            steps: sol.steps,
+        })
     }
 
-    fn evaluate(&self, fields: &SeatedFields) -> SeatedResult {
-        let (model, u, states) = (&fields.model, &fields.u[..], &fields.contact[..]);
+    fn evaluate(&self, model: &Model, u: &[f64], states: &[NodeContact], sensors: &SensorMap) -> SeatedResult {
         let area = contact_area(states);
         let force = total_force(states);
         let peak = states
@@ -375,12 +437,13 @@ impl SeatedCase {
         SeatedResult {
             max_shear_ap,
             min_shear_ap,
-            spd_percent: fields.sensors.spd_percent(),
+            spd_percent: sensors.spd_percent(),
             peak_von_mises_near_coccyx: self.von_mises_near_coccyx(model, u),
             max_pressure: peak.pressure,
             mean_pressure: if area > 0.0 { force.z / area } else { 0.0 },
             contact_area: area,
             contact_force: force,
+            centre_of_pressure: centre_of_pressure(&model.mesh.nodes, u, states),
             max_pressure_at: model.mesh.nodes[peak.node],
             peak_von_mises_under_tuberosities: self.von_mises_under_tuberosities(model, u),
             pelvis_settlement: u[model.rigid_dof(0, 2)],
@@ -405,6 +468,155 @@ impl SeatedCase {
         peak_tissue_von_mises(model, u, |c| {
             (c.x.abs() - x_it).hypot(c.y) < 0.04 && c.z < p.tissue_under_tuberosities
         })
+    }
+}
+
+/// An equilibrium of a [`SeatedCase`] that can be moved on: the load factor
+/// raised or lowered (the seat frame accelerating vertically), the pelvis
+/// tilted, starting from the contact history of the states before.
+pub struct Settled {
+    case: SeatedCase,
+    model: Model,
+    contact: NodeToSurface,
+    solver: NewtonSolver,
+    u: Vec<f64>,
+    state: LoadState,
+    /// Converged increments since the unloaded start.
+    pub steps: Vec<StepReport>,
+}
+
+impl Settled {
+    /// Load factor on the weights (1 = settled under gravity).
+    pub fn load_factor(&self) -> f64 {
+        self.state.loads
+    }
+
+    /// Moves to load factor `loads` (weights × `loads`, as when the seat
+    /// frame accelerates upwards at `(loads − 1) g`). On failure the state
+    /// is unchanged.
+    pub fn load_to(&mut self, loads: f64) -> Result<(), SolveError> {
+        let to = LoadState { loads, ..self.state };
+        self.continue_to(self.state, to)
+    }
+
+    /// Moves the backward pelvis tilt to `tilt` (rad) at the current load.
+    /// On failure the state is unchanged.
+    pub fn tilt_to(&mut self, tilt: f64) -> Result<(), SolveError> {
+        let dof = self.model.rigid_dof(0, 3);
+        let entry = self
+            .model
+            .dirichlet
+            .iter()
+            .position(|&(d, _)| d == dof)
+            .expect("the pelvis tilt is prescribed");
+        // Every other prescribed value of the seated model is zero, so the
+        // prescribed factor scales the tilt alone: value × factor is the
+        // tilt, and a path of the factor at a suitable value turns the
+        // pelvis from `now` to `tilt`.
+        let now = self.u[dof];
+        let before = self.model.dirichlet[entry].1;
+        let (value, from, to) = match (now == 0.0, tilt == 0.0) {
+            (_, false) => (tilt, now / tilt, 1.0),
+            (false, true) => (now, 1.0, 0.0),
+            (true, true) => return Ok(()),
+        };
+        self.model.dirichlet[entry].1 = value;
+        let at = |prescribed| LoadState { prescribed, ..self.state };
+        let result = self.continue_to(at(from), at(to));
+        if result.is_err() {
+            self.model.dirichlet[entry].1 = before;
+        } else {
+            self.case.pelvis_tilt_backward_rad = tilt;
+        }
+        result
+    }
+
+    /// The state to come back to with [`Self::restore`].
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            u: self.u.clone(),
+            contact: self.contact.clone(),
+            state: self.state,
+            dirichlet: self.model.dirichlet.clone(),
+            tilt: self.case.pelvis_tilt_backward_rad,
+        }
+    }
+
+    pub fn restore(&mut self, saved: &SavedState) {
+        self.u.clone_from(&saved.u);
+        self.contact = saved.contact.clone();
+        self.state = saved.state;
+        self.model.dirichlet.clone_from(&saved.dirichlet);
+        self.case.pelvis_tilt_backward_rad = saved.tilt;
+    }
+
+    fn continue_to(&mut self, from: LoadState, to: LoadState) -> Result<(), SolveError> {
+        let mut contact = self.contact.clone();
+        let sol = self
+            .solver
+            .continue_from(&self.model, &mut [&mut contact], &self.u, from, to)?;
+        self.contact = contact;
+        self.u = sol.u;
+        self.state = to;
+        self.steps.extend(sol.steps);
+        Ok(())
+    }
+
+    fn states(&self) -> Vec<NodeContact> {
+        self.contact.results(&self.model.mesh.nodes, &self.u, self.state.prescribed)
+    }
+
+    /// The seat-pressure results at the current state.
+    pub fn result(&self) -> SeatedResult {
+        let states = self.states();
+        let sensors = SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &states);
+        let mut result = self.case.evaluate(&self.model, &self.u, &states, &sensors);
+        result.load_steps = self.steps.len();
+        result.iterations = self.steps.iter().map(|s| s.iterations).sum();
+        result.augmentations = self.steps.iter().map(|s| s.augmentations).sum();
+        result
+    }
+
+    /// The pressure-mat reading at the current state.
+    pub fn sensors(&self) -> SensorMap {
+        SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &self.states())
+    }
+
+    pub fn into_fields(self) -> SeatedFields {
+        let contact = self.states();
+        SeatedFields {
+            sensors: SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &contact),
+            model: self.model,
+            u: self.u,
+            contact,
+        }
+    }
+}
+
+/// An equilibrium saved by [`Settled::save`].
+pub struct SavedState {
+    u: Vec<f64>,
+    contact: NodeToSurface,
+    state: LoadState,
+    dirichlet: Vec<(usize, f64)>,
+    tilt: f64,
+}
+
+/// Force-weighted mean of the deformed contact-node positions `(x, y)` (m);
+/// zero without contact.
+fn centre_of_pressure(x0: &[Vector3<f64>], u: &[f64], states: &[NodeContact]) -> [f64; 2] {
+    let (mut moment, mut force) = ([0.0; 2], 0.0);
+    for c in states.iter().filter(|c| c.pressure > 0.0) {
+        let f = c.pressure * c.area;
+        let x = x0[c.node] + Vector3::from_column_slice(&u[3 * c.node..3 * c.node + 3]);
+        moment[0] += f * x.x;
+        moment[1] += f * x.y;
+        force += f;
+    }
+    if force > 0.0 {
+        moment.map(|m| m / force)
+    } else {
+        [0.0; 2]
     }
 }
 

@@ -1,7 +1,11 @@
 //! Quasi-static implicit Newton–Raphson solver with adaptive load stepping.
 //!
 //! All loads and prescribed displacements of a [`Model`] scale with a load
-//! factor `λ` that goes from 0 to 1 in increments `Δλ`. Each increment:
+//! factor `λ` that goes from 0 to 1 in increments `Δλ`; a continuation
+//! ([`NewtonSolver::continue_from`]) goes from an equilibrium at one
+//! [`LoadState`] to another (loads beyond or below the full load, the
+//! prescribed motions held or moved), `λ` then being the fraction of that
+//! path. Each increment:
 //!
 //! 1. predictor: one Newton step from the last equilibrium with the
 //!    prescribed-displacement increment entering the right-hand side as
@@ -77,6 +81,27 @@ impl Default for SolverOptions {
     }
 }
 
+/// Factors on a model's loads (`f_ext`, rigid-body loads) and on its
+/// prescribed motions (Dirichlet values, contact master travel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadState {
+    pub loads: f64,
+    pub prescribed: f64,
+}
+
+impl LoadState {
+    pub const UNLOADED: Self = Self { loads: 0.0, prescribed: 0.0 };
+    pub const FULL: Self = Self { loads: 1.0, prescribed: 1.0 };
+
+    /// The state a fraction `s` of the way from `self` to `to`.
+    fn towards(self, to: Self, s: f64) -> Self {
+        Self {
+            loads: self.loads + s * (to.loads - self.loads),
+            prescribed: self.prescribed + s * (to.prescribed - self.prescribed),
+        }
+    }
+}
+
 /// Why one load increment failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IncrementFailure {
@@ -97,7 +122,7 @@ pub enum IncrementFailure {
 /// Why the solve stopped.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SolveError {
-    /// `Δλ` fell below the minimum at load factor `lambda` (last converged).
+    /// `Δλ` fell below the minimum at path fraction `lambda` (last converged).
     StepTooSmall {
         lambda: f64,
         last_failure: IncrementFailure,
@@ -111,7 +136,7 @@ impl fmt::Display for SolveError {
         match self {
             Self::StepTooSmall { lambda, last_failure } => write!(
                 f,
-                "no convergence beyond load factor {lambda}: last increment failed with {last_failure:?}"
+                "no convergence beyond {lambda} of the load path: last increment failed with {last_failure:?}"
             ),
             Self::Load(e) => write!(f, "external load: {e}"),
         }
@@ -133,7 +158,7 @@ pub struct StepReport {
     pub lu_solves: usize,
 }
 
-/// Equilibrium at `λ = 1`.
+/// Equilibrium at the end of the path (`λ = 1`).
 #[derive(Clone, Debug)]
 pub struct Solution {
     /// Nodal displacements (m), node-major, then the rigid-body DOFs
@@ -159,6 +184,8 @@ pub struct NewtonSolver {
 /// Work buffers and problem data of one solve.
 struct Work<'a, 'b> {
     model: &'a Model,
+    from: LoadState,
+    to: LoadState,
     contacts: &'a mut [&'b mut dyn ContactInterface],
     constraints: Constraints,
     f_ext: Vec<f64>,
@@ -182,10 +209,26 @@ impl NewtonSolver {
         model: &Model,
         contacts: &mut [&mut dyn ContactInterface],
     ) -> Result<Solution, SolveError> {
+        let u0 = vec![0.0; model.dof_count()];
+        self.continue_from(model, contacts, &u0, LoadState::UNLOADED, LoadState::FULL)
+    }
+
+    /// Goes from the equilibrium `u0` at `from` (with the contacts' committed
+    /// history) to `to`.
+    pub fn continue_from(
+        &mut self,
+        model: &Model,
+        contacts: &mut [&mut dyn ContactInterface],
+        u0: &[f64],
+        from: LoadState,
+        to: LoadState,
+    ) -> Result<Solution, SolveError> {
         let couplings: Vec<Vec<usize>> = contacts.iter().flat_map(|c| c.couplings()).collect();
         let ndof = model.dof_count();
         let mut work = Work {
             model,
+            from,
+            to,
             contacts,
             constraints: Constraints::new(ndof, &fixed_dofs(model)).hold(&model.rigid.slave_dofs()),
             f_ext: model.external_force().map_err(SolveError::Load)?,
@@ -194,7 +237,7 @@ impl NewtonSolver {
             unsymmetric_solves: 0,
             lu_solves: 0,
         };
-        let mut u = vec![0.0; ndof];
+        let mut u = u0.to_vec();
         let (mut lambda, mut step) = (0.0, self.options.initial_step.min(self.options.max_step));
         let (mut steps, mut cutbacks) = (Vec::new(), 0);
         while lambda < 1.0 {
@@ -210,8 +253,9 @@ impl NewtonSolver {
                 Ok((u_new, iterations, augmentations)) => {
                     u = u_new;
                     lambda = target;
+                    let motion = work.at(lambda).prescribed;
                     for c in work.contacts.iter_mut() {
-                        c.commit(&model.mesh.nodes, &u, lambda);
+                        c.commit(&model.mesh.nodes, &u, motion);
                     }
                     steps.push(StepReport {
                         lambda,
@@ -267,8 +311,9 @@ impl NewtonSolver {
         for pass in 0..=self.options.max_augmentations {
             iterations += self.newton(work, u0, &mut u, lambda)?;
             let mut violated = false;
+            let motion = work.at(lambda).prescribed;
             for c in work.contacts.iter_mut() {
-                violated |= c.augment(&work.model.mesh.nodes, &u, lambda);
+                violated |= c.augment(&work.model.mesh.nodes, &u, motion);
             }
             if !violated {
                 return Ok((u, iterations, pass));
@@ -297,7 +342,8 @@ impl NewtonSolver {
         let mut norm = free_norm(&work.residual, &work.constraints);
         let mut first_norm = f64::MIN_POSITIVE;
         for iteration in 0..opts.max_iterations {
-            let predictor = work.constraints.remaining(lambda, u, &mut d);
+            let motion = work.at(lambda).prescribed;
+            let predictor = work.constraints.remaining(motion, u, &mut d);
             if predictor {
                 work.tangent.mul_vec(&d, &mut delta);
                 work.residual
@@ -312,7 +358,7 @@ impl NewtonSolver {
             let symmetric = work
                 .contacts
                 .iter()
-                .all(|c| c.symmetric_tangent(&work.model.mesh.nodes, u, lambda));
+                .all(|c| c.symmetric_tangent(&work.model.mesh.nodes, u, motion));
             work.constraints.eliminate(&mut work.tangent);
             delta
                 .iter_mut()
@@ -392,16 +438,18 @@ impl NewtonSolver {
     }
 }
 
-/// Residual `r = f_int + f_c − λ f_ext` (all DOFs, rigid-body slaves
-/// condensed onto their bodies) and, if asked, the tangent at `u`, into
-/// `work`; returns the force scale `max(‖f_int + f_c‖, λ‖f_ext‖)` with the
-/// rigid-body loads counted in `f_ext`.
+/// Residual `r = f_int + f_c − L f_ext` (all DOFs, rigid-body slaves
+/// condensed onto their bodies; `L` the load factor at path fraction
+/// `lambda`) and, if asked, the tangent at `u`, into `work`; returns the
+/// force scale `max(‖f_int + f_c‖, L‖f_ext‖)` with the rigid-body loads
+/// counted in `f_ext`.
 fn evaluate(
     work: &mut Work<'_, '_>,
     u: &[f64],
     lambda: f64,
     with_tangent: bool,
 ) -> Result<f64, IncrementFailure> {
+    let LoadState { loads, prescribed } = work.at(lambda);
     let tangent = with_tangent.then_some(&mut work.tangent);
     work.model
         .internal_force(u, &mut work.residual, tangent)
@@ -411,24 +459,24 @@ fn evaluate(
         c.add_force_and_tangent(
             &work.model.mesh.nodes,
             u,
-            lambda,
+            prescribed,
             &mut work.residual,
             tangent,
         );
     }
     let internal = work.residual.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let external = lambda
+    let external = loads.abs()
         * (work.f_ext.iter().map(|v| v * v).sum::<f64>() + work.model.rigid.load_norm().powi(2))
             .sqrt();
     work.residual
         .iter_mut()
         .zip(&work.f_ext)
-        .for_each(|(r, f)| *r -= lambda * f);
+        .for_each(|(r, f)| *r -= loads * f);
     let tangent = with_tangent.then_some(&mut work.tangent);
     work.model.rigid.condense(
         &work.model.mesh.nodes,
         u,
-        lambda,
+        loads,
         &mut work.residual,
         tangent,
     );
@@ -436,6 +484,13 @@ fn evaluate(
         Ok(internal.max(external))
     } else {
         Err(IncrementFailure::NotFinite)
+    }
+}
+
+impl Work<'_, '_> {
+    /// Load state at path fraction `lambda`.
+    fn at(&self, lambda: f64) -> LoadState {
+        self.from.towards(self.to, lambda)
     }
 }
 

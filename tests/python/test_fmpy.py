@@ -18,7 +18,7 @@ SEATS = {"rigid": 1, "standard": 2}
 SETTLE_S = 15.0  # several decay times of the lightly damped car-seat mode
 
 
-@pytest.mark.parametrize("model", ["HumanSeatVibration", "FullCar", "Road"])
+@pytest.mark.parametrize("model", ["HumanSeatVibration", "FullCar", "Road", "ButtocksPressure"])
 def test_fmpy_validate_finds_no_problems(vibration_fmu, model):
     fmu = str(Path(vibration_fmu).with_name(f"{model}.fmu"))
     assert validate_fmu(fmu) == []

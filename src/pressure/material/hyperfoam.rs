@@ -76,6 +76,13 @@ impl Hyperfoam {
         }])
     }
 
+    /// The same foam with every `μ_i` times `factor` (> 0): all stresses
+    /// scale by `factor` at equal strain.
+    pub fn scaled(&self, factor: f64) -> Self {
+        let terms = self.terms.iter().map(|t| HyperfoamTerm { mu: t.mu * factor, ..*t }).collect();
+        Self::new(terms)
+    }
+
     /// Small-strain shear modulus `μ0 = Σ μ_i` (Pa).
     pub fn initial_shear_modulus(&self) -> f64 {
         self.terms.iter().map(|t| t.mu).sum()

@@ -1,0 +1,87 @@
+//! Thesis §6.3, Table 6.3: the seat-pressure sensitivity study, run through
+//! the ButtocksPressure FMU's C ABI. Ten variants of the reference seat
+//! (480 × 550 × 60 mm, μ = 0.3): width and depth ±50 mm, thickness
+//! ±20 mm, foam stiffness ×2 and ×0.5, friction ×2 and ×0.5; six metrics as
+//! % of the reference, next to the thesis's.
+
+use crate::importer::Fmu;
+
+/// Thesis metric key (thesis-targets.json) and the FMU output it reads.
+pub const METRICS: [(&str, &str); 6] = [
+    ("avg_pressure", "pressure.mean"),
+    ("max_pressure", "pressure.max"),
+    ("contact_area", "contact.area"),
+    ("max_shear", "shear.max"),
+    ("min_shear", "shear.min"),
+    ("SPD_pct", "pressure.spd"),
+];
+
+/// A variant: its Table 6.3 label, the FMU parameters it changes and the
+/// thesis's six metrics in % of its reference, in [`METRICS`] order.
+pub struct PressureVariant {
+    pub label: &'static str,
+    pub parameters: &'static [(&'static str, f64)],
+    pub thesis: [f64; 6],
+}
+
+pub const TABLE_6_3: [PressureVariant; 10] = [
+    PressureVariant { label: "Width+", parameters: &[("seat.cushion.width", 0.53)], thesis: [94.0, 109.0, 107.0, 107.0, 117.0, 61.0] },
+    PressureVariant { label: "Width-", parameters: &[("seat.cushion.width", 0.43)], thesis: [112.0, 96.0, 87.0, 94.0, 105.0, 78.0] },
+    PressureVariant { label: "Depth+", parameters: &[("seat.cushion.depth", 0.60)], thesis: [98.0, 106.0, 101.0, 92.0, 103.0, 114.0] },
+    PressureVariant { label: "Depth-", parameters: &[("seat.cushion.depth", 0.50)], thesis: [104.0, 94.0, 96.0, 119.0, 105.0, 88.0] },
+    PressureVariant { label: "Thick+", parameters: &[("seat.cushion.thickness", 0.08)], thesis: [99.0, 81.0, 107.0, 111.0, 109.0, 100.0] },
+    PressureVariant { label: "Thick-", parameters: &[("seat.cushion.thickness", 0.04)], thesis: [98.0, 160.0, 92.0, 134.0, 139.0, 142.0] },
+    PressureVariant { label: "Stiff+", parameters: &[("seat.cushion.stiffness_factor", 2.0)], thesis: [116.0, 143.0, 86.0, 138.0, 151.0, 148.0] },
+    PressureVariant { label: "Stiff-", parameters: &[("seat.cushion.stiffness_factor", 0.5)], thesis: [86.0, 129.0, 108.0, 99.0, 61.0, 124.0] },
+    PressureVariant { label: "Fric+", parameters: &[("seat.friction", 0.6)], thesis: [101.0, 101.0, 100.0, 98.0, 105.0, 98.0] },
+    PressureVariant { label: "Fric-", parameters: &[("seat.friction", 0.15)], thesis: [98.0, 100.0, 101.0, 103.0, 100.0, 106.0] },
+];
+
+/// The six metrics of one settled seat (SI units, SPD as a ratio).
+/// `base` parameters (e.g. the mesh size) apply to every run; the response
+/// ranges are set to zero, as only the settled state is read.
+pub fn settled_metrics(fmu: &Fmu, base: &[(&str, f64)], parameters: &[(&str, f64)]) -> Result<[f64; 6], String> {
+    let instance = fmu.instantiate("pressure-study")?;
+    let mut all: Vec<(&str, f64)> = vec![("input.acc_z_range", 0.0), ("input.tilt_range", 0.0)];
+    all.extend_from_slice(base);
+    all.extend_from_slice(parameters);
+    instance.initialize(0.0, &all)?;
+    let vrs = METRICS.map(|(_, output)| fmu.value_reference(output));
+    let vrs: Vec<u32> = vrs.into_iter().collect::<Result<_, _>>()?;
+    let values = instance.get_real(&vrs).map_err(|s| instance.failure("fmi2GetReal", s))?;
+    instance.terminate().map_err(|s| instance.failure("fmi2Terminate", s))?;
+    Ok(values.try_into().expect("six metrics"))
+}
+
+/// One row of the study: metrics as % of the reference's.
+pub struct StudyRow {
+    pub label: &'static str,
+    pub percent: [f64; 6],
+}
+
+/// The reference's metrics and every variant's % of them.
+pub fn table_6_3(fmu: &Fmu, base: &[(&str, f64)]) -> Result<([f64; 6], Vec<StudyRow>), String> {
+    let reference = settled_metrics(fmu, base, &[])?;
+    let rows = TABLE_6_3
+        .iter()
+        .map(|v| {
+            let m = settled_metrics(fmu, base, v.parameters).map_err(|e| format!("{}: {e}", v.label))?;
+            Ok(StudyRow { label: v.label, percent: std::array::from_fn(|i| 100.0 * m[i] / reference[i]) })
+        })
+        .collect::<Result<_, String>>()?;
+    Ok((reference, rows))
+}
+
+/// Mean absolute change (percentage points) of a group of rows.
+pub fn mean_effect(rows: &[StudyRow], labels: &[&str]) -> f64 {
+    let changes: Vec<f64> = rows
+        .iter()
+        .filter(|r| labels.contains(&r.label))
+        .flat_map(|r| r.percent.iter().map(|p| (p - 100.0).abs()))
+        .collect();
+    changes.iter().sum::<f64>() / changes.len().max(1) as f64
+}
+
+/// Variants the thesis finds most effective (§6.3) and the others.
+pub const THICKNESS_AND_STIFFNESS: [&str; 4] = ["Thick+", "Thick-", "Stiff+", "Stiff-"];
+pub const WIDTH_DEPTH_FRICTION: [&str; 6] = ["Width+", "Width-", "Depth+", "Depth-", "Fric+", "Fric-"];

@@ -1,0 +1,102 @@
+"""ButtocksPressure.fmu as FMPy drives it: simulate_fmu on a rigid surface with
+a seat acceleration, the thesis's rigid-versus-soft ratios (Fig. 5.7), and an
+input outside the sampled range refused with a message."""
+
+import numpy as np
+import pytest
+from fmpy import calloc, extract, free, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+from conftest import REPOSITORY
+
+FMU = REPOSITORY / "fmu" / "ButtocksPressure.fmu"
+RIGID, SOFT = 1, 2
+GRAVITY = 9.81
+# The Chapter 5 parameter-study cushion (thesis 5.3.2): 500 x 600 x 60 mm.
+CHAPTER5_CUSHION = {"seat.cushion.width": 0.5, "seat.cushion.depth": 0.6}
+
+
+@pytest.fixture(scope="module")
+def fmu():
+    assert FMU.exists(), f"{FMU} is missing: run `cargo run --release -- export` first"
+    return str(FMU)
+
+
+def settled(fmu, material, **parameters):
+    start = {"seat.cushion.material": material, "input.acc_z_range": 0.0, "input.tilt_range": 0.0, **parameters}
+    # No input signal: FMPy then holds the inputs at their start values (0).
+    result = simulate_fmu(fmu, start_values=start, stop_time=0.02, output_interval=0.01,
+                          output=["pressure.max", "pressure.mean", "contact.area", "shear.max", "shear.min", "seat.force_z"])
+    return {name: result[name][-1] for name in result.dtype.names}
+
+
+def test_simulate_fmu_follows_the_seat_acceleration_on_a_rigid_surface(fmu):
+    t = np.arange(0.0, 1.0 + 1e-9, 0.01)
+    acc = 3.0 * np.sin(2 * np.pi * 2.0 * t)
+    signal = np.array(list(zip(t, acc)), dtype=[("time", np.float64), ("seat.acc_z", np.float64)])
+    result = simulate_fmu(fmu, start_values={"seat.cushion.material": RIGID, "input.acc_z_range": 3.0},
+                          input=signal, output=["seat.force_z", "pressure.max", "contact.area", "pressure.map[5,5]"],
+                          stop_time=1.0, output_interval=0.01)
+    for name in result.dtype.names:
+        assert np.all(np.isfinite(result[name])), name
+    force = result["seat.force_z"]
+    rest = force[0]
+    # Quasi-static: the seat carries the weights times 1 + a/g, within the
+    # linear interpolation between the samples at 0 and +-3 m/s2 (exact for
+    # the force on a rigid surface, which is linear in the load). FMPy sets
+    # an input at the start of a step, and this direct-feedthrough output
+    # shows it at the step's end.
+    expected = rest * (1.0 + acc[:-1] / GRAVITY)
+    error = np.max(np.abs(force[1:] - expected))
+    print(f"seat force: largest deviation from the applied load {error:.2f} N of {rest:.1f} N at rest")
+    assert error < 0.005 * rest
+    assert result["pressure.max"].max() > result["pressure.max"].min() > 0.0
+
+
+def test_soft_cushion_against_rigid_surface_as_thesis_figure_5_7(fmu, thesis):
+    """Thesis 5.6.1: the soft cushion lowers the maximum pressure to 25-60 %
+    of rigid (thesis 39 %), the mean pressure to 65-95 % (80 %), and raises
+    the contact area to 110-140 % (123 %)."""
+    ratios = thesis["buttocks_fe_ch5"]["results"]["parameter_study_ratios_pct_vs_rigid_reference"]["RM-SS soft cushion"]
+    rigid = settled(fmu, RIGID)
+    soft = settled(fmu, SOFT, **CHAPTER5_CUSHION)
+    ours = {"max_pressure": soft["pressure.max"] / rigid["pressure.max"],
+            "avg_pressure": soft["pressure.mean"] / rigid["pressure.mean"],
+            "contact_area": soft["contact.area"] / rigid["contact.area"]}
+    print({k: (round(100 * v, 1), ratios[k]) for k, v in ours.items()})
+    assert 0.25 < ours["max_pressure"] < 0.60
+    assert 0.65 < ours["avg_pressure"] < 0.95
+    assert 1.10 < ours["contact_area"] < 1.40
+    assert soft["shear.max"] < rigid["shear.max"]
+    assert soft["seat.force_z"] == pytest.approx(rigid["seat.force_z"], rel=0.01)
+
+
+def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    messages = []
+
+    def logger(component, instance_name, status, category, message):
+        messages.append(message.decode())
+
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="ButtocksPressure")
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    slave.instantiate(callbacks=callbacks)
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setInteger([vr["seat.cushion.material"]], [RIGID])
+    slave.setReal([vr["input.acc_z_range"]], [2.0])
+    slave.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        slave.setReal([vr["seat.acc_z"]], [2.5])
+    assert any("seat.acc_z" in m and "raise input.acc_z_range" in m for m in messages), messages
+    slave.setReal([vr["seat.acc_z"]], [1.5])
+    slave.doStep(0.0, 0.01)
+    assert slave.getReal([vr["seat.force_z"]])[0] > 0.0
+    slave.terminate()
+    slave.freeInstance()
