@@ -194,7 +194,7 @@ impl<M: FmuModel> Instance<M> {
             (Access::Real { set: Some(set), min, max, unit, .. }, Value::Real(v)) => {
                 check_real(var.name, v, *min, *max, unit)?;
                 if let Err(why) = self.model.check_real(var.value_reference, v) {
-                    return error(format!("{} = {v} {unit}: {why}", var.name));
+                    return error(why);
                 }
                 Ok(Write::Real(*set, v))
             }

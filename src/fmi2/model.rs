@@ -200,7 +200,8 @@ pub trait FmuModel: Clone + Send + 'static {
     fn step(&mut self, h: f64, rates: &InputRates) -> Result<(), ModelError>;
 
     /// A range check that depends on other values (the table's min/max are
-    /// checked before): `Err(why)` refuses the write with fmi2Error.
+    /// checked before): `Err(why)` refuses the write with fmi2Error; `why`
+    /// names the variable, the value and what it must satisfy.
     fn check_real(&self, _value_reference: u32, _value: f64) -> Result<(), String> {
         Ok(())
     }

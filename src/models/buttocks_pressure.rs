@@ -323,8 +323,12 @@ impl FmuModel for ButtocksPressure {
         f64::MAX
     }
 
-    fn step(&mut self, _h: f64, _rates: &InputRates) -> Result<(), ModelError> {
-        self.check_inputs(self.seat_acc_z, self.tilt_change_rad).map_err(ModelError::Discard)
+    /// Refuses a step whose inputs leave the sampled range by its end (an
+    /// input slope from fmi2SetRealInputDerivatives).
+    fn step(&mut self, h: f64, rates: &InputRates) -> Result<(), ModelError> {
+        let at_end = |value: f64, vr| value + rates.rate(vr) * h;
+        self.check_inputs(at_end(self.seat_acc_z, VR_ACC_Z), at_end(self.tilt_change_rad, VR_TILT))
+            .map_err(|e| ModelError::Discard(format!("by the end of the step {e}")))
     }
 
     fn check_real(&self, value_reference: u32, value: f64) -> Result<(), String> {

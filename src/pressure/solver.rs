@@ -36,6 +36,9 @@ use super::contact::ContactInterface;
 use linear::LinearSolver;
 use std::fmt;
 
+/// Residual relative to the force scale that counts as round-off.
+const ROUND_OFF: f64 = 1e-12;
+
 /// Solver settings (load factor and tolerances are dimensionless).
 #[derive(Clone, Copy, Debug)]
 pub struct SolverOptions {
@@ -386,10 +389,12 @@ impl NewtonSolver {
                 .sum::<f64>()
                 .sqrt();
             let constrained = alpha == 1.0 || !predictor;
-            if constrained
-                && norm <= opts.force_tolerance * scale
-                && correction <= opts.displacement_tolerance * travel.max(f64::MIN_POSITIVE)
-            {
+            // A residual at round-off is equilibrium whatever the correction
+            // does (it can wander along a direction of almost no stiffness).
+            let settled = norm <= opts.force_tolerance * scale
+                && (correction <= opts.displacement_tolerance * travel.max(f64::MIN_POSITIVE)
+                    || norm <= ROUND_OFF * scale);
+            if constrained && settled {
                 return Ok(iteration + 1);
             }
             if norm > 1e6 * first_norm {

@@ -18,9 +18,14 @@ static EXPORTS: AtomicUsize = AtomicUsize::new(0);
 
 /// A freshly exported and loaded HumanSeatVibration FMU.
 pub fn vibration_fmu() -> Fmu {
+    exported_fmu("HumanSeatVibration")
+}
+
+/// A freshly exported and loaded FMU of this crate.
+pub fn exported_fmu(model_identifier: &str) -> Fmu {
     let n = EXPORTS.fetch_add(1, Ordering::Relaxed);
     let out = std::env::temp_dir().join(format!("seatcomfort-test-{}-{n}", std::process::id()));
-    let model = seatcomfort::models::ALL.iter().find(|m| (m.info)().model_identifier == "HumanSeatVibration").expect("registered");
+    let model = seatcomfort::models::ALL.iter().find(|m| (m.info)().model_identifier == model_identifier).expect("registered");
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let path = seatcomfort::package::export(model, &library(), &repo.join("fmu"), &out).expect("export");
     let fmu = Fmu::load(&path).expect("load FMU");

@@ -73,7 +73,8 @@ def test_soft_cushion_against_rigid_surface_as_thesis_figure_5_7(fmu, thesis):
     assert soft["seat.force_z"] == pytest.approx(rigid["seat.force_z"], rel=0.01)
 
 
-def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
+def logged_slave(fmu):
+    """An instantiated slave, its value references and the list its log messages go to."""
     md = read_model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     messages = []
@@ -87,6 +88,12 @@ def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
     callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     slave.instantiate(callbacks=callbacks)
+    slave._keep = callbacks  # the C side holds the callbacks
+    return slave, vr, messages
+
+
+def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
+    slave, vr, messages = logged_slave(fmu)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.setInteger([vr["seat.cushion.material"]], [RIGID])
@@ -97,6 +104,28 @@ def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
     assert any("seat.acc_z" in m and "raise input.acc_z_range" in m for m in messages), messages
     slave.setReal([vr["seat.acc_z"]], [1.5])
     slave.doStep(0.0, 0.01)
-    assert slave.getReal([vr["seat.force_z"]])[0] > 0.0
+    force = slave.getReal([vr["seat.force_z"]])[0]
+    assert force > 0.0
+    # A slope that leaves the range within the step: fmi2Discard, outputs kept.
+    slave.setDebugLogging(True, ["logStatusDiscard"])
+    slave.setRealInputDerivatives([vr["seat.acc_z"]], [1], [100.0])
+    with pytest.raises(FMICallException) as refused:
+        slave.doStep(0.01, 0.01)
+    assert refused.value.status == 2  # fmi2Discard
+    assert any("by the end of the step" in m for m in messages), messages
+    assert slave.getReal([vr["seat.force_z"]])[0] == force
     slave.terminate()
+    slave.freeInstance()
+
+
+def test_a_model_that_does_not_settle_ends_initialization_with_the_reason(fmu):
+    """At 40 mm the mesh leaves a body without support (singular tangent):
+    fmi2Error at fmi2ExitInitializationMode with the solver's reason, no hang."""
+    slave, vr, messages = logged_slave(fmu)
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setReal([vr["mesh.element_size"]], [0.04])
+    with pytest.raises(FMICallException):
+        slave.exitInitializationMode()
+    assert any("does not settle" in m and "singular tangent" in m for m in messages), messages
     slave.freeInstance()

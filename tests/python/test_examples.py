@@ -35,3 +35,12 @@ def test_full_car_ride_example_reports_comfort_and_plots(tmp_path):
     a_w = float(re.search(r"road class B at 54 km/h for 4 s: a_w ([0-9.]+) m/s2", out).group(1))
     assert 0.05 < a_w < 2.0, out
     assert (tmp_path / "full_car_ride.png").stat().st_size > 10_000
+
+
+def test_coupled_pressure_example_reports_bands_and_plots(tmp_path):
+    """Rigid surface (a fast initialization); 20 s of the sweep reach 1.5 Hz."""
+    out = run("coupled_pressure.py", "--duration", "20", "--material", "1", "--out", str(tmp_path))
+    bands = re.findall(r"^\s*([0-9.]+)-([0-9.]+)\s+([0-9.]+)\s+([0-9.]+)\s+([0-9.]+)$", out, re.M)
+    assert [b[:2] for b in bands] == [("0.5", "1.0"), ("1.0", "2.0")], out
+    assert all(float(b[2]) > 0.0 and float(b[4]) > 0.0 for b in bands), out
+    assert (tmp_path / "coupled_pressure.png").stat().st_size > 10_000

@@ -308,3 +308,46 @@ pub fn response_errors(
     settled.restore(&rest);
     Ok((response, errors))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pressure::mesh::ElementKind;
+    use crate::pressure::seated::Seat;
+
+    /// On the rigid plane (25 mm, fast): the seat force of the sampled
+    /// states and of direct solves carries the weights × (1 + a/g), the
+    /// interpolation halfway between samples matches direct solves, the tilt
+    /// slope predicts a direct tilted solve, and the response survives a
+    /// save/load round trip.
+    #[test]
+    fn sampled_response_matches_direct_solves_on_the_rigid_plane() {
+        let case = SeatedCase::reference(Seat::RigidPlane, 0.025, ElementKind::Tet4);
+        let mut settled = case.settle().unwrap();
+        let weight = settled.result().contact_force.z;
+        let range = ResponseRange { acc_z: 3.0, samples_per_side: 1, tilt: 1f64.to_radians() };
+        let (response, errors) = response_errors(&mut settled, range).unwrap();
+        for e in &errors {
+            let (i, s) = (&e.interpolated, &e.solved);
+            eprintln!(
+                "a {:+.1} m/s2, tilt {:.2} deg: force {:.1}/{:.1} N, max p {:.1}/{:.1} kPa, mean p {:.2}/{:.2} kPa, area {:.1}/{:.1} cm2, map {:.1} %",
+                e.acc_z, e.tilt.to_degrees(), i.seat_force, s.seat_force, i.max_pressure / 1e3, s.max_pressure / 1e3,
+                i.mean_pressure / 1e3, s.mean_pressure / 1e3, i.contact_area * 1e4, s.contact_area * 1e4, 100.0 * e.map_error()
+            );
+            let load = weight * (1.0 + e.acc_z / GRAVITY);
+            assert!((s.seat_force - load).abs() < 1e-3 * load, "equilibrium {} vs {load}", s.seat_force);
+            assert!((i.seat_force - load).abs() < 1e-3 * load);
+            let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs();
+            assert!(close(i.mean_pressure, s.mean_pressure, 0.05), "mean pressure");
+            assert!(close(i.contact_area, s.contact_area, 0.05), "contact area");
+            assert!(close(i.max_pressure, s.max_pressure, 0.15), "max pressure");
+        }
+        let mut bytes = Vec::new();
+        response.save(&mut bytes);
+        let loaded = SeatResponse::load(&mut bytes.iter()).unwrap();
+        assert_eq!(loaded.at(1.2, response.tilt), response.at(1.2, response.tilt));
+        assert!(SeatResponse::load(&mut bytes[..bytes.len() - 1].iter()).is_err());
+        assert!(response.check(3.5, 0.0).unwrap_err().contains("outside the sampled range"));
+        assert!(response.check(0.0, 0.1).unwrap_err().contains("pelvis tilt"));
+    }
+}

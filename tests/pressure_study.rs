@@ -1,0 +1,81 @@
+//! Thesis Table 6.3 through the packaged ButtocksPressure FMU: the entries
+//! the model reproduces today are held here; `seatcomfort
+//! pressure-sensitivity` prints the whole table.
+
+#[allow(dead_code)]
+mod common;
+
+use seatcomfort::analysis::pressure_study::{mean_effect, table_6_3, METRICS, TABLE_6_3, THICKNESS_AND_STIFFNESS, WIDTH_DEPTH_FRICTION};
+
+/// `(variant, metric)` entries where the thesis changes by at least 10
+/// points and ours changes the same way by at least one point (15 of the
+/// thesis's 24; `seatcomfort pressure-sensitivity` prints the rest).
+const SAME_SIGN: &[(&str, &str)] = &[
+    ("Width+", "min_shear"),
+    ("Width+", "SPD_pct"),
+    ("Depth-", "max_shear"),
+    ("Depth-", "SPD_pct"),
+    ("Thick+", "max_pressure"),
+    ("Thick-", "max_pressure"),
+    ("Thick-", "SPD_pct"),
+    ("Stiff+", "avg_pressure"),
+    ("Stiff+", "max_pressure"),
+    ("Stiff+", "contact_area"),
+    ("Stiff+", "max_shear"),
+    ("Stiff+", "min_shear"),
+    ("Stiff+", "SPD_pct"),
+    ("Stiff-", "avg_pressure"),
+    ("Stiff-", "min_shear"),
+];
+
+fn thesis_table() -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/thesis-targets.json");
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The thesis's `metric` of `variant` (% of reference) from the targets file.
+fn thesis_percent(json: &str, variant: &str, metric: &str) -> f64 {
+    let table = &json[json.find("\"table_6_3_pct_of_reference\"").expect("Table 6.3")..];
+    let row = &table[table.find(&format!("\"{variant}\":")).expect("variant")..];
+    let row = &row[..row.find('}').expect("row end")];
+    let value = &row[row.find(&format!("\"{metric}\":")).expect("metric") + metric.len() + 3..];
+    value.split([',', '}']).next().unwrap().trim().parse().unwrap()
+}
+
+#[test]
+fn table_6_3_numbers_are_the_thesis_targets() {
+    let json = thesis_table();
+    for variant in &TABLE_6_3 {
+        for (i, (metric, _)) in METRICS.iter().enumerate() {
+            assert_eq!(variant.thesis[i], thesis_percent(&json, variant.label, metric), "{} {metric}", variant.label);
+        }
+    }
+}
+
+/// Ten variants and the reference at the default 25 mm mesh: about 15 min.
+#[test]
+fn table_6_3_trends_follow_the_thesis_where_held() {
+    let fmu = common::exported_fmu("ButtocksPressure");
+    let (_, rows) = table_6_3(&fmu, &[]).expect("Table 6.3 through the FMU");
+    let json = thesis_table();
+    let mut agree = Vec::new();
+    for row in &rows {
+        for (i, (metric, _)) in METRICS.iter().enumerate() {
+            let thesis = thesis_percent(&json, row.label, metric);
+            let ours = row.percent[i];
+            let same = (ours - 100.0).signum() == (thesis - 100.0).signum() && (ours - 100.0).abs() >= 1.0;
+            println!("{:>7} {:<13} ours {ours:6.1} % thesis {thesis:5.0} %{}", row.label, metric,
+                if (thesis - 100.0).abs() >= 10.0 { if same { "  same sign" } else { "  DIFFERS" } } else { "" });
+            if (thesis - 100.0).abs() >= 10.0 && same {
+                agree.push((row.label, *metric));
+            }
+        }
+    }
+    for entry in SAME_SIGN {
+        assert!(agree.contains(entry), "{entry:?} no longer follows the thesis");
+    }
+    // Thesis 6.3 finds thickness and stiffness more effective than width,
+    // depth and friction; ours is not (friction moves the sliding shear).
+    let (strong, weak) = (mean_effect(&rows, &THICKNESS_AND_STIFFNESS), mean_effect(&rows, &WIDTH_DEPTH_FRICTION));
+    println!("mean |change|: thickness and stiffness {strong:.1}, width, depth and friction {weak:.1} points");
+}
