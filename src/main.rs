@@ -43,8 +43,8 @@ const USAGE: &str = "usage: seatcomfort <command>
   pressure-sensitivity [--size MM]
                               export, then thesis Table 6.3 (cushion width, depth, thickness, stiffness, friction) through
                               ButtocksPressure.fmu at MM mm (default 25), next to the thesis
-  coupled [--size MM] [--out FILE]
-                              export, then the thesis sweep through HumanSeatVibration (multibody, car seat) driving
+  coupled [--size MM] [--seat rigid|standard] [--out FILE]
+                              export, then the thesis sweep through HumanSeatVibration (multibody, rigid seat) driving
                               ButtocksPressure with its seat acceleration: pressure, area and shear per frequency band;
                               time series in FILE (default: coupled.csv)
   calculix [--cells X,Y,Z] [--runs N] [--out DIR]
@@ -235,15 +235,20 @@ fn pressure_sensitivity(size: f64) -> Result<(), String> {
 
 /// HumanSeatVibration's seat acceleration driving ButtocksPressure under the
 /// thesis sweep; time series to `out` (CSV), frequency bands printed.
-fn coupled(size: f64, out: &Path) -> Result<(), String> {
+fn coupled(size: f64, seat: &str, out: &Path) -> Result<(), String> {
     use seatcomfort::analysis::coupled::{self, RECORDED};
     export(&repository().join("fmu"))?;
     let vibration = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
     let pressure = Fmu::load(&repository().join("fmu/ButtocksPressure.fmu"))?;
-    let run = coupled::run(&vibration, &pressure, &[("mesh.element_size", size)])?;
+    let seat_type = match seat {
+        "rigid" => 1.0,
+        "standard" => 2.0,
+        other => return Err(format!("--seat {other}: use rigid or standard")),
+    };
+    let run = coupled::run(&vibration, &pressure, seat_type, &[("mesh.element_size", size)])?;
     let steps = run.time_s.len();
     println!(
-        "thesis sweep, multibody occupant on the standard car seat -> ButtocksPressure ({:.0} mm mesh): initialization {:.1} s, \
+        "thesis sweep, multibody occupant on the {seat} seat -> ButtocksPressure ({:.0} mm mesh): initialization {:.1} s, \
          {steps} steps in {:.3} s ({:.1} us per step)",
         size * 1e3,
         run.initialization_s,
@@ -540,7 +545,8 @@ fn main() -> ExitCode {
         Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
         Some("coupled") => millimetres(&args, 25.0).and_then(|size| {
-            coupled(size, &option(&args, "--out").map_or_else(|| repository().join("coupled.csv"), PathBuf::from))
+            let seat = option(&args, "--seat").unwrap_or("rigid");
+            coupled(size, seat, &option(&args, "--out").map_or_else(|| repository().join("coupled.csv"), PathBuf::from))
         }),
         Some("pressure-sensitivity") => millimetres(&args, 25.0).and_then(pressure_sensitivity),
         Some("pressure-response") => millimetres(&args, 25.0).and_then(pressure_response),

@@ -1,7 +1,10 @@
 //! Vibration drives pressure, as thesis §7.6 recommends: the
-//! HumanSeatVibration FMU (multibody occupant on the standard car seat)
-//! under the Chapter 4 swept sine; its seat-surface acceleration drives the
-//! ButtocksPressure FMU step by step. The coupling is one-way (the pressure
+//! HumanSeatVibration FMU (multibody occupant on the rigid or the standard
+//! car seat) under the Chapter 4 swept sine; its seat-surface acceleration
+//! drives the ButtocksPressure FMU step by step. On the car seat the sweep
+//! excites the occupant's 4 Hz resonance to 1.5 g at the seat surface, past
+//! the quasi-static pressure model's range (it would lift off); the rigid
+//! seat's surface follows the shaker (0.4 g). The coupling is one-way (the pressure
 //! model does not act back on the vibration model), so the two run in
 //! cascade at the same communication points.
 
@@ -13,6 +16,9 @@ use crate::importer::Fmu;
 pub const SEAT_ACCELERATION: &str = "seat.surface.acc_z";
 /// Pressure outputs recorded over time.
 pub const RECORDED: [&str; 4] = ["pressure.max", "contact.area", "shear.max", "shear.min"];
+
+/// The pressure FMU's largest `input.acc_z_range` (m/s²).
+const MAX_SEAT_ACCELERATION: f64 = 8.0;
 
 /// Time series of the coupled run at the thesis's 200 Hz.
 pub struct CoupledRun {
@@ -26,17 +32,25 @@ pub struct CoupledRun {
     pub stepping_s: f64,
 }
 
-/// Runs the sweep through `vibration`, then `pressure` on its seat
+/// Runs the sweep through `vibration` on seat `seat_type` (1 rigid, 2
+/// standard car seat), then `pressure` on its seat
 /// acceleration; `pressure_parameters` go to the pressure FMU, whose
 /// sampled acceleration range is widened to the run's largest |a| (+1 %).
-pub fn run(vibration: &Fmu, pressure: &Fmu, pressure_parameters: &[(&str, f64)]) -> Result<CoupledRun, String> {
+pub fn run(vibration: &Fmu, pressure: &Fmu, seat_type: f64, pressure_parameters: &[(&str, f64)]) -> Result<CoupledRun, String> {
     let sweep = Sweep::thesis();
     let signal = |t| sweep.acceleration(t);
     let shaker = vibration.instantiate("coupled-vibration")?;
-    shaker.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", 2.0)])?;
+    shaker.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", seat_type)])?;
     let record = ShakerTest::new(&signal, sweep.duration_s, &[SEAT_ACCELERATION]).run(&shaker)?;
     let seat_acc_z = record.column(SEAT_ACCELERATION)?.to_vec();
-    let largest = seat_acc_z.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    let (k, largest) = seat_acc_z.iter().enumerate().fold((0, 0.0f64), |m, (k, a)| if a.abs() > m.1 { (k, a.abs()) } else { m });
+    if largest > MAX_SEAT_ACCELERATION {
+        return Err(format!(
+            "the seat acceleration reaches {largest:.1} m/s2 at {:.1} Hz of the sweep: beyond the {MAX_SEAT_ACCELERATION} m/s2 \
+             the quasi-static pressure model samples (the occupant would nearly lift off)",
+            sweep.frequency_hz(record.time_s[k])
+        ));
+    }
 
     let start = std::time::Instant::now();
     let instance = pressure.instantiate("coupled-pressure")?;

@@ -4,12 +4,10 @@ input outside the sampled range refused with a message."""
 
 import numpy as np
 import pytest
-from fmpy import calloc, extract, free, read_model_description, simulate_fmu
+from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
-from conftest import REPOSITORY
+from conftest import REPOSITORY, logged_slave
 
 FMU = REPOSITORY / "fmu" / "ButtocksPressure.fmu"
 RIGID, SOFT = 1, 2
@@ -73,27 +71,8 @@ def test_soft_cushion_against_rigid_surface_as_thesis_figure_5_7(fmu, thesis):
     assert soft["seat.force_z"] == pytest.approx(rigid["seat.force_z"], rel=0.01)
 
 
-def logged_slave(fmu):
-    """An instantiated slave, its value references and the list its log messages go to."""
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    messages = []
-
-    def logger(component, instance_name, status, category, message):
-        messages.append(message.decode())
-
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="ButtocksPressure")
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    slave.instantiate(callbacks=callbacks)
-    slave._keep = callbacks  # the C side holds the callbacks
-    return slave, vr, messages
-
-
 def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
-    slave, vr, messages = logged_slave(fmu)
+    slave, vr, messages = logged_slave(fmu, "ButtocksPressure")
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.setInteger([vr["seat.cushion.material"]], [RIGID])
@@ -121,7 +100,7 @@ def test_input_outside_the_sampled_range_is_refused_and_logged(fmu):
 def test_a_model_that_does_not_settle_ends_initialization_with_the_reason(fmu):
     """At 40 mm the mesh leaves a body without support (singular tangent):
     fmi2Error at fmi2ExitInitializationMode with the solver's reason, no hang."""
-    slave, vr, messages = logged_slave(fmu)
+    slave, vr, messages = logged_slave(fmu, "ButtocksPressure")
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.setReal([vr["mesh.element_size"]], [0.04])

@@ -6,12 +6,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import calloc, extract, free, read_model_description, simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.validation import validate_fmu
 
+from conftest import logged_slave
 from signals import input_table, sine_amplitude, thesis_transmissibility
 
 SEATS = {"rigid": 1, "standard": 2}
@@ -131,19 +130,7 @@ def test_state_serialized_in_one_process_restores_in_another(vibration_fmu, tmp_
 
 
 def test_out_of_range_value_is_refused_and_logged(vibration_fmu):
-    md = read_model_description(vibration_fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    messages = []
-
-    def logger(component, instance_name, status, category, message):
-        messages.append(message.decode())
-
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(vibration_fmu), modelIdentifier="HumanSeatVibration")
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    fmu.instantiate(callbacks=callbacks)
+    fmu, vr, messages = logged_slave(vibration_fmu, "HumanSeatVibration")
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     with pytest.raises(FMICallException):

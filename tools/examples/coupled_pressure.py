@@ -1,10 +1,14 @@
 """Vibration drives pressure: the HumanSeatVibration FMU (multibody occupant on
-the standard car seat) under the thesis's section 3.2 swept sine, its seat
+the rigid seat) under the thesis's section 3.2 swept sine, its seat
 acceleration feeding the ButtocksPressure FMU, both driven by FMPy. Prints how
 the maximum pressure, contact area and shear vary per frequency band (with the
 rms rate of change of the maximum pressure, thesis section 1.1.1) and plots them.
 
-    python tools/examples/coupled_pressure.py [--duration 60] [--material 1|2|3] [--out DIR]
+    python tools/examples/coupled_pressure.py [--duration 60] [--seat rigid|standard] [--material 1|2|3] [--out DIR]
+
+On the standard car seat the full sweep drives the seat surface to 1.5 g at the
+4 Hz resonance, beyond the quasi-static pressure model's 8 m/s2 (the FMU refuses
+it); shorter runs fit (--duration 30 ends at 2.7 Hz).
 
 Needs the packaged FMUs (`cargo run --release -- export`) and the CLI binary
 (`cargo build --release`), which writes the reference sweep.
@@ -40,10 +44,13 @@ def sweep_frequency(t):
     return f_start * (f_end / f_start) ** (np.clip(t, 0.0, SWEEP_S) / SWEEP_S)
 
 
-def coupled(duration, material):
+SEATS = {"rigid": 1, "standard": 2}
+
+
+def coupled(duration, seat, material):
     """Seat acceleration from the vibration FMU, then the pressure FMU on it."""
     signal = reference_sweep(duration)
-    vibration = simulate_fmu(str(FMUS / "HumanSeatVibration.fmu"), start_values={"occupant.model": 2, "seat.type": 2},
+    vibration = simulate_fmu(str(FMUS / "HumanSeatVibration.fmu"), start_values={"occupant.model": 2, "seat.type": SEATS[seat]},
                              input=signal, output=["seat.surface.acc_z"], stop_time=duration, output_interval=STEP_S)
     acc = vibration["seat.surface.acc_z"]
     drive = np.array(list(zip(vibration["time"], acc)), dtype=[("time", np.float64), ("seat.acc_z", np.float64)])
@@ -72,10 +79,11 @@ def bands(pressure):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=60.0)
+    parser.add_argument("--seat", choices=SEATS, default="rigid")
     parser.add_argument("--material", type=int, default=2, help="1 rigid, 2 thesis soft cushion, 3 seat foam")
     parser.add_argument("--out", type=Path, default=Path("."))
     args = parser.parse_args()
-    vibration, pressure = coupled(args.duration, args.material)
+    vibration, pressure = coupled(args.duration, args.seat, args.material)
     print(f"seat acceleration up to {np.abs(vibration['seat.surface.acc_z']).max():.2f} m/s2; "
           f"maximum pressure {pressure['pressure.max'].min() / 1e3:.1f}-{pressure['pressure.max'].max() / 1e3:.1f} kPa")
     print(f"{'band Hz':>11} {'max p range kPa':>16} {'area range cm2':>15} {'rms dp/dt kPa/s':>16}")
