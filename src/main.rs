@@ -249,11 +249,10 @@ fn coupled(size: f64, seat: &str, out: &Path) -> Result<(), String> {
     let steps = run.time_s.len();
     println!(
         "thesis sweep, multibody occupant on the {seat} seat -> ButtocksPressure ({:.0} mm mesh): initialization {:.1} s, \
-         {steps} steps in {:.3} s ({:.1} us per step)",
+         {steps} steps, median {:.1} us per step (set input, fmi2DoStep, get 4 outputs)",
         size * 1e3,
         run.initialization_s,
-        run.stepping_s,
-        1e6 * run.stepping_s / steps as f64
+        1e6 * run.step_median_s
     );
     let edges: Vec<f64> = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0].to_vec();
     println!("{:>11} {:>14} {:>14} {:>14} {:>14} {:>16}", "band Hz", "max p range kPa", "area range cm2", "shear+ rng kPa", "shear- rng kPa", "rms dp/dt kPa/s");

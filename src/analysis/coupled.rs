@@ -27,9 +27,10 @@ pub struct CoupledRun {
     pub seat_acc_z: Vec<f64>,
     /// One column per [`RECORDED`] output.
     pub pressure: Vec<Vec<f64>>,
-    /// Wall time of the pressure FMU's initialization and of its steps (s).
+    /// Wall time of the pressure FMU's initialization and the median of its
+    /// communication steps (set input, fmi2DoStep, get outputs) (s).
     pub initialization_s: f64,
-    pub stepping_s: f64,
+    pub step_median_s: f64,
 }
 
 /// Runs the sweep through `vibration` on seat `seat_type` (1 rigid, 2
@@ -62,23 +63,25 @@ pub fn run(vibration: &Fmu, pressure: &Fmu, seat_type: f64, pressure_parameters:
     let outputs: Vec<u32> = RECORDED.iter().map(|n| pressure.value_reference(n)).collect::<Result<_, _>>()?;
     let h = 1.0 / THESIS_SAMPLE_RATE_HZ;
     let mut columns = vec![Vec::with_capacity(seat_acc_z.len()); RECORDED.len()];
-    let start = std::time::Instant::now();
+    let mut step_s = Vec::with_capacity(seat_acc_z.len());
     for (k, &a) in seat_acc_z.iter().enumerate() {
+        let start = std::time::Instant::now();
         instance.set_real(&[input], &[a]).map_err(|s| instance.failure("fmi2SetReal seat.acc_z", s))?;
         if k > 0 {
             instance.do_step((k - 1) as f64 * h, h).map_err(|s| instance.failure("fmi2DoStep", s))?;
         }
         let values = instance.get_real(&outputs).map_err(|s| instance.failure("fmi2GetReal", s))?;
         columns.iter_mut().zip(values).for_each(|(c, v)| c.push(v));
+        step_s.push(start.elapsed().as_secs_f64());
     }
-    let stepping_s = start.elapsed().as_secs_f64();
+    step_s.sort_by(f64::total_cmp);
     Ok(CoupledRun {
         sweep_frequency_hz: record.time_s.iter().map(|&t| sweep.frequency_hz(t)).collect(),
         time_s: record.time_s,
         seat_acc_z,
         pressure: columns,
         initialization_s,
-        stepping_s,
+        step_median_s: step_s[step_s.len() / 2],
     })
 }
 
