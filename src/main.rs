@@ -294,12 +294,28 @@ fn report(out: &Path) -> Result<(), String> {
     let rigid = validation::shake_multibody(&fmu, &validation::SEATS[0], &[])?;
     let car = validation::shake_multibody(&fmu, &validation::SEATS[1], &[])?;
     let sensitivity = validation::TABLE_6_2.iter().map(|v| validation::comfort_of_variant(&fmu, v).map(|r| (v, r))).collect::<Result<Vec<_>, _>>()?;
+    let pressure = pressure_report()?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let page = out.join("index.html");
-    std::fs::write(&page, seatcomfort::report::html(&rigid, &car, &sensitivity)).map_err(|e| format!("{}: {e}", page.display()))?;
+    std::fs::write(&page, seatcomfort::report::html(&rigid, &car, &sensitivity, Some(&pressure))).map_err(|e| format!("{}: {e}", page.display()))?;
     let met = validation::checks(&rigid, &car).iter().filter(|c| c.met).count();
     println!("{met} of 15 thesis targets met; wrote {} (open it in a browser)", page.display());
     Ok(())
+}
+
+/// Table 6.3 and the rigid and soft mats through the ButtocksPressure FMU
+/// (about 20 min at the default mesh).
+fn pressure_report() -> Result<seatcomfort::report::PressureReport, String> {
+    use seatcomfort::analysis::pressure_study::{settled_map, table_6_3};
+    use seatcomfort::pressure::seated::SensorMap;
+    let fmu = Fmu::load(&repository().join("fmu/ButtocksPressure.fmu"))?;
+    let (reference, rows) = table_6_3(&fmu, &[])?;
+    let chapter5 = [("seat.cushion.width", 0.5), ("seat.cushion.depth", 0.6)];
+    let maps = [("rigid surface", &[("seat.cushion.material", 1.0)][..]), ("soft cushion (thesis 5.3.2, 500 x 600 x 60 mm)", &chapter5[..])]
+        .into_iter()
+        .map(|(title, parameters)| Ok((title.to_string(), SensorMap::thesis_readings(settled_map(&fmu, &[], parameters)?))))
+        .collect::<Result<_, String>>()?;
+    Ok(seatcomfort::report::PressureReport { reference, rows, maps })
 }
 
 /// Create `path` and fill it with `content`.

@@ -1,10 +1,13 @@
 //! The validation report a person opens in a browser: the multibody occupant's
 //! transmissibilities, every Chapter 3–4 target, the §7.3 scores, spinal loads
-//! per level and thesis Table 6.2, each next to the thesis. One HTML file with
-//! its figures inline (SVG).
+//! per level, thesis Tables 6.2 and 6.3 and the pressure mats of Figures
+//! 5.3/5.6, each next to the thesis. One HTML file with its figures inline
+//! (SVG).
 
 use crate::analysis::plot::{Band, Curve, Plot};
+use crate::analysis::pressure_study::{StudyRow, METRICS, TABLE_6_3};
 use crate::analysis::validation::{checks, ShakerResult, Variant, SEATS};
+use crate::pressure::seated::SensorMap;
 use std::fmt::Write as _;
 
 fn escape(text: &str) -> String {
@@ -71,8 +74,49 @@ fn table_6_2(rows: &[(&Variant, [f64; 4])]) -> String {
     html + "</table>\n"
 }
 
-/// The whole report.
-pub fn html(rigid: &ShakerResult, car: &ShakerResult, sensitivity: &[(&Variant, [f64; 4])]) -> String {
+/// The pressure half of the report, from the ButtocksPressure FMU.
+pub struct PressureReport {
+    /// Reference seat's metrics ([`METRICS`] order, SI) and Table 6.3's rows.
+    pub reference: [f64; 6],
+    pub rows: Vec<StudyRow>,
+    /// Titled pressure-mat readings.
+    pub maps: Vec<(String, SensorMap)>,
+}
+
+fn table_6_3(pressure: &PressureReport) -> String {
+    let mut html = String::from("<table><tr><th>variant</th>");
+    for (metric, _) in METRICS {
+        let _ = write!(html, "<th>{metric} [% of reference] ours / thesis</th>");
+    }
+    html += "</tr>\n";
+    for (row, variant) in pressure.rows.iter().zip(&TABLE_6_3) {
+        let _ = write!(html, "<tr><td>{}</td>", row.label);
+        for (ours, thesis) in row.percent.iter().zip(variant.thesis) {
+            let _ = write!(html, "<td>{ours:.0} / {thesis:.0}</td>");
+        }
+        html += "</tr>\n";
+    }
+    html + "</table>\n"
+}
+
+fn pressure_section(pressure: &PressureReport) -> String {
+    let r = pressure.reference;
+    let mut html = format!(
+        "<p>ButtocksPressure (finite-element buttocks, 25 mm TET4) settled on the reference seat of thesis 6.3 (480 x 550 x 60 mm foam, \
+         friction 0.3): mean pressure {:.1} kPa, maximum {:.1} kPa, contact area {:.0} cm², shear {:.1} / {:.1} kPa, SPD {:.1} %.</p>\n",
+        r[0] / 1e3, r[1] / 1e3, r[2] * 1e4, r[3] / 1e3, r[4] / 1e3, 100.0 * r[5]
+    );
+    html += &table_6_3(pressure);
+    html += "<h3>Pressure mats (thesis Figures 5.3 and 5.6: 16 x 16 sensors of 26.875 mm, rows from the back)</h3>\n";
+    let full_scale = pressure.maps.iter().map(|(_, m)| m.max_pressure()).fold(0.0, f64::max);
+    for (title, map) in &pressure.maps {
+        html += &map.to_svg(title, full_scale);
+    }
+    html
+}
+
+/// The whole report; `pressure` when the pressure study was run.
+pub fn html(rigid: &ShakerResult, car: &ShakerResult, sensitivity: &[(&Variant, [f64; 4])], pressure: Option<&PressureReport>) -> String {
     let mut html = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seatcomfort validation report</title>\n<style>\
 body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}table{border-collapse:collapse;margin:1em 0}\
 td,th{border:1px solid #bbb;padding:3px 8px;font-size:0.9em}tr.missed td:last-child{color:#b00;font-weight:bold}tr.met td:last-child{color:#070}\
@@ -94,7 +138,25 @@ td,th{border:1px solid #bbb;padding:3px 8px;font-size:0.9em}tr.missed td:last-ch
     html += "<h2>Vibration sensitivity study (thesis 6.2, Table 6.2)</h2>\n<p>Comfort of the vertical pelvis acceleration over the sweep, \
              as the thesis evaluated it, from the FMU's live comfort outputs at the end of the run.</p>\n";
     html += &table_6_2(sensitivity);
-    html += "<h2>Seat pressure (thesis Chapter 5, Table 6.3)</h2>\n<p>Not in this report yet: the ButtocksPressure FMU that will give the \
-             pressure maps of thesis Figures 5.3 and 5.6 and Table 6.3 is being built (its finite-element solver is in <code>src/pressure</code>).</p>\n";
+    html += "<h2>Seat pressure (thesis Chapter 5, Table 6.3)</h2>\n";
+    html += &pressure.map_or_else(|| "<p>Not run.</p>\n".to_owned(), pressure_section);
     html + "</body></html>\n"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Table 6.3 has a row per variant with ours and the thesis's numbers;
+    /// each mat is one inline SVG.
+    #[test]
+    fn pressure_section_shows_table_6_3_and_the_mats() {
+        let rows = TABLE_6_3.iter().map(|v| StudyRow { label: v.label, percent: [100.0; 6] }).collect();
+        let map = SensorMap::thesis_readings((0..256).map(|i| i as f64).collect());
+        let report = PressureReport { reference: [1e4, 5e4, 0.06, 5e3, -5e3, 0.2], rows, maps: vec![("a".into(), map.clone()), ("b".into(), map)] };
+        let html = pressure_section(&report);
+        assert_eq!(html.matches("<svg").count(), 2);
+        assert_eq!(html.matches("<tr><td>").count(), 10);
+        assert!(html.contains("<td>Stiff-</td><td>100 / 86</td><td>100 / 129</td>"), "{html}");
+    }
 }

@@ -35,7 +35,7 @@ fn the_multibody_occupant_meets_the_thesis_targets_it_is_held_to() {
         assert!(c.met, "{} seat: {target}: {}", c.seat, c.model);
     }
     // The validation report shows both seats' figures, every target and all 21 levels.
-    let html = seatcomfort::report::html(&rigid, &car, &[]);
+    let html = seatcomfort::report::html(&rigid, &car, &[], None);
     assert_eq!(html.matches("<svg").count(), 3);
     assert_eq!(html.matches("<tr class=").count(), all.len());
     assert!(html.contains("<td>L5S1</td>") && html.contains("<td>C0C1</td>"));

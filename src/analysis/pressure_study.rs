@@ -5,6 +5,7 @@
 //! % of the reference, next to the thesis's.
 
 use crate::importer::Fmu;
+use crate::pressure::seated::SENSORS;
 
 /// Thesis metric key (thesis-targets.json) and the FMU output it reads.
 pub const METRICS: [(&str, &str); 6] = [
@@ -37,20 +38,33 @@ pub const TABLE_6_3: [PressureVariant; 10] = [
     PressureVariant { label: "Fric-", parameters: &[("seat.friction", 0.15)], thesis: [98.0, 100.0, 101.0, 103.0, 100.0, 106.0] },
 ];
 
-/// The six metrics of one settled seat (SI units, SPD as a ratio).
-/// `base` parameters (e.g. the mesh size) apply to every run; the response
-/// ranges are set to zero, as only the settled state is read.
-pub fn settled_metrics(fmu: &Fmu, base: &[(&str, f64)], parameters: &[(&str, f64)]) -> Result<[f64; 6], String> {
+/// Outputs `names` of one settled seat. `base` parameters (e.g. the mesh
+/// size) apply to every run; the response ranges are set to zero, as only
+/// the settled state is read.
+pub fn settled_outputs(fmu: &Fmu, base: &[(&str, f64)], parameters: &[(&str, f64)], names: &[String]) -> Result<Vec<f64>, String> {
     let instance = fmu.instantiate("pressure-study")?;
     let mut all: Vec<(&str, f64)> = vec![("input.acc_z_range", 0.0), ("input.tilt_range", 0.0)];
     all.extend_from_slice(base);
     all.extend_from_slice(parameters);
     instance.initialize(0.0, &all)?;
-    let vrs = METRICS.map(|(_, output)| fmu.value_reference(output));
-    let vrs: Vec<u32> = vrs.into_iter().collect::<Result<_, _>>()?;
+    let vrs: Vec<u32> = names.iter().map(|n| fmu.value_reference(n)).collect::<Result<_, _>>()?;
     let values = instance.get_real(&vrs).map_err(|s| instance.failure("fmi2GetReal", s))?;
     instance.terminate().map_err(|s| instance.failure("fmi2Terminate", s))?;
+    Ok(values)
+}
+
+/// The six metrics of one settled seat (SI units, SPD as a ratio).
+pub fn settled_metrics(fmu: &Fmu, base: &[(&str, f64)], parameters: &[(&str, f64)]) -> Result<[f64; 6], String> {
+    let names: Vec<String> = METRICS.iter().map(|(_, output)| output.to_string()).collect();
+    let values = settled_outputs(fmu, base, parameters, &names)?;
     Ok(values.try_into().expect("six metrics"))
+}
+
+/// The 16 × 16 pressure-mat reading (Pa) of one settled seat, row-major
+/// from the posterior-left sensor.
+pub fn settled_map(fmu: &Fmu, base: &[(&str, f64)], parameters: &[(&str, f64)]) -> Result<Vec<f64>, String> {
+    let names: Vec<String> = (0..SENSORS * SENSORS).map(|i| format!("pressure.map[{},{}]", i / SENSORS + 1, i % SENSORS + 1)).collect();
+    settled_outputs(fmu, base, parameters, &names)
 }
 
 /// One row of the study: metrics as % of the reference's.

@@ -39,7 +39,7 @@ mod sensors;
 mod tests;
 
 pub use output::write_case;
-pub use sensors::SensorMap;
+pub use sensors::{SensorMap, SENSORS};
 
 use super::assembly::{Model, Section};
 use super::buttocks::{ButtocksGeometry, ButtocksParameters};

@@ -26,11 +26,20 @@ pub struct SensorMap {
 }
 
 impl SensorMap {
+    /// Lower-left corner of the thesis mat as placed here (m).
+    pub const THESIS_ORIGIN: [f64; 2] = [-0.5 * SENSORS as f64 * SENSOR_PITCH, MAT_BACK_Y];
+
+    /// The thesis mat with these readings (Pa, `pressure[row * 16 + column]`),
+    /// e.g. the `pressure.map` outputs of the ButtocksPressure FMU.
+    pub fn thesis_readings(pressure: Vec<f64>) -> Self {
+        Self { origin: Self::THESIS_ORIGIN, pressure }
+    }
+
     /// The mat read from the deformed contact nodes: each node's normal
     /// force (`pressure × area`) goes to the sensor under its current position.
     /// `x0` are the reference node positions (m), `u` the displacements.
     pub fn thesis_mat(x0: &[Vector3<f64>], u: &[f64], contact: &[NodeContact]) -> Self {
-        let origin = [-0.5 * SENSORS as f64 * SENSOR_PITCH, MAT_BACK_Y];
+        let origin = Self::THESIS_ORIGIN;
         let mut force = vec![0.0; SENSORS * SENSORS];
         for c in contact.iter().filter(|c| c.pressure > 0.0) {
             let x = x0[c.node] + Vector3::from_column_slice(&u[3 * c.node..3 * c.node + 3]);
