@@ -11,14 +11,12 @@
 use super::shaker::{ShakerTest, THESIS_SAMPLE_RATE_HZ};
 use super::sweep::Sweep;
 use crate::importer::Fmu;
+use crate::models::buttocks_pressure::MAX_ACC_Z_RANGE as MAX_SEAT_ACCELERATION;
 
 /// The vibration FMU's output that drives the pressure FMU's `seat.acc_z`.
 pub const SEAT_ACCELERATION: &str = "seat.surface.acc_z";
 /// Pressure outputs recorded over time.
 pub const RECORDED: [&str; 4] = ["pressure.max", "contact.area", "shear.max", "shear.min"];
-
-/// The pressure FMU's largest `input.acc_z_range` (m/s²).
-const MAX_SEAT_ACCELERATION: f64 = 8.0;
 
 /// Time series of the coupled run at the thesis's 200 Hz.
 pub struct CoupledRun {

@@ -12,7 +12,7 @@ use crate::fmi2::model::{
 use crate::pressure::buttocks::{ButtocksGeometry, ButtocksParameters};
 use crate::pressure::mesh::ElementKind;
 use crate::pressure::seated::response::{PressureOutputs, ResponseRange, SeatResponse};
-use crate::pressure::seated::{Cushion, Foam, Seat, SeatedCase, GRAVITY};
+use crate::pressure::seated::{Cushion, Foam, Seat, SeatedCase};
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
 
@@ -22,6 +22,9 @@ const VR_TILT: u32 = 101;
 /// Value reference of `pressure.map[1,1]`; row r, column c (1-based) at
 /// `VR_MAP + 16 (r − 1) + (c − 1)`.
 const VR_MAP: u32 = 1000;
+/// Largest `input.acc_z_range` (m/s²): 0.82 g, short of the lift-off the
+/// quasi-static load factor `1 + a/g` would reach at −1 g.
+pub const MAX_ACC_Z_RANGE: f64 = 8.0;
 
 #[derive(Clone, Debug)]
 pub struct ButtocksPressure {
@@ -132,7 +135,7 @@ fn fixed_variables() -> Vec<Variable<ButtocksPressure>> {
             "Element size of the buttocks mesh (TET4); initialization time grows steeply below 25 mm", "thesis 5.2 uses 10 mm; 25 mm default for a 1-minute initialization"),
         parameter!(16, "mesh.cushion_element_size", Fixed, "m", [0.01, 0.05], 0.02, cushion_element_size_m,
             "Largest cell edge of the cushion mesh", "thesis 5.3.2 (20 mm)"),
-        parameter!(17, "input.acc_z_range", Fixed, "m/s2", [0.0, 8.0], 4.0, acc_z_range_m_per_s2,
+        parameter!(17, "input.acc_z_range", Fixed, "m/s2", [0.0, MAX_ACC_Z_RANGE], 4.0, acc_z_range_m_per_s2,
             "Largest seat acceleration magnitude the response is sampled for; seat.acc_z must stay within it", "thesis 3.2 shaker signal, 0.4 g peak"),
         int_parameter!(18, "input.acc_z_samples", [1, 10], 1, acc_z_samples,
             "Sampled accelerations on each side of rest (linear interpolation between them)", "interpolation error measured by `seatcomfort pressure-response`"),
@@ -308,9 +311,6 @@ impl FmuModel for ButtocksPressure {
 
     fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
         self.check_inputs(self.seat_acc_z, self.tilt_change_rad).map_err(ModelError::Error)?;
-        if self.acc_z_range_m_per_s2 >= 0.95 * GRAVITY {
-            return Err(ModelError::Error("input.acc_z_range must stay below 0.95 g: the occupant would lift off".into()));
-        }
         let response = SeatResponse::build(&self.case(), self.range())
             .map_err(|e| ModelError::Error(format!("the occupant does not settle on this seat: {e}")))?;
         self.response = Some(Arc::new(response));
