@@ -33,8 +33,17 @@ pub trait ContactInterface {
         tangent: Option<&mut SparseMatrix>,
     );
 
-    /// Whether the tangent added at `u` is symmetric (false while sliding).
-    fn symmetric_tangent(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool;
+    /// Subtracts from `tangent` the unsymmetric part of what
+    /// [`Self::add_force_and_tangent`] adds at `u` (the friction of sliding
+    /// nodes following their pressure), leaving a symmetric approximation
+    /// for the preconditioner; `false` if there was none.
+    fn remove_unsymmetric_tangent(
+        &self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        tangent: &mut SparseMatrix,
+    ) -> bool;
 
     /// Augmented Lagrangian update after a converged solve: returns `true`
     /// if the gap tolerance is violated and multipliers were updated (so the

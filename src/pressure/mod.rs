@@ -38,7 +38,8 @@
 //!   contact force, contact nodes and displacement field compared;
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
 //!   prescribed-displacement predictor, faer sparse `L D Lᵀ` of the
-//!   tangent's symmetric part preconditioning GMRES (LU as the fallback;
+//!   tangent without the sliding friction's unsymmetric coupling
+//!   preconditioning GMRES (LU as the fallback;
 //!   symbolic factorizations reused),
 //!   residual line search, adaptive load stepping and a
 //!   [`solver::SolveError`] instead of panics.

@@ -194,6 +194,8 @@ struct Work<'a, 'b> {
     f_ext: Vec<f64>,
     residual: Vec<f64>,
     tangent: SparseMatrix,
+    /// The tangent without its unsymmetric part (preconditioner).
+    symmetric_part: SparseMatrix,
     unsymmetric_solves: usize,
     lu_solves: usize,
 }
@@ -228,6 +230,7 @@ impl NewtonSolver {
     ) -> Result<Solution, SolveError> {
         let couplings: Vec<Vec<usize>> = contacts.iter().flat_map(|c| c.couplings()).collect();
         let ndof = model.dof_count();
+        let tangent = model.sparsity(&couplings);
         let mut work = Work {
             model,
             from,
@@ -236,7 +239,8 @@ impl NewtonSolver {
             constraints: Constraints::new(ndof, &fixed_dofs(model)).hold(&model.rigid.slave_dofs()),
             f_ext: model.external_force().map_err(SolveError::Load)?,
             residual: vec![0.0; ndof],
-            tangent: model.sparsity(&couplings),
+            symmetric_part: tangent.clone(),
+            tangent,
             unsymmetric_solves: 0,
             lu_solves: 0,
         };
@@ -358,22 +362,23 @@ impl NewtonSolver {
                 // Divergence reference: the first right-hand side.
                 first_norm = free_norm(&work.residual, &work.constraints).max(first_norm);
             }
-            let symmetric = work
-                .contacts
-                .iter()
-                .all(|c| c.symmetric_tangent(&work.model.mesh.nodes, u, motion));
+            let unsymmetric = work.split_symmetric_part(u, motion);
             work.constraints.eliminate(&mut work.tangent);
+            if unsymmetric {
+                work.constraints.eliminate(&mut work.symmetric_part);
+            }
             delta
                 .iter_mut()
                 .zip(&work.residual)
                 .for_each(|(x, r)| *x = -r);
             work.constraints.zero_fixed(&mut delta);
+            let preconditioner = unsymmetric.then_some(&work.symmetric_part);
             let used = self
                 .linear
-                .solve(&work.tangent, symmetric, &mut delta)
+                .solve(&work.tangent, preconditioner, &mut delta)
                 .map_err(IncrementFailure::LinearSolve)?;
             work.lu_solves += usize::from(used == Factorization::Lu);
-            work.unsymmetric_solves += usize::from(!symmetric);
+            work.unsymmetric_solves += usize::from(unsymmetric);
             if predictor {
                 delta.iter_mut().zip(&d).for_each(|(x, di)| *x += di);
             }
@@ -496,6 +501,16 @@ impl Work<'_, '_> {
     /// Load state at path fraction `lambda`.
     fn at(&self, lambda: f64) -> LoadState {
         self.from.towards(self.to, lambda)
+    }
+
+    /// Sets `symmetric_part` to the tangent less the contacts' unsymmetric
+    /// parts at `u`; `true` if the tangent is unsymmetric.
+    fn split_symmetric_part(&mut self, u: &[f64], motion: f64) -> bool {
+        self.symmetric_part.copy_values_from(&self.tangent);
+        let x0 = &self.model.mesh.nodes;
+        self.contacts.iter().fold(false, |any, c| {
+            c.remove_unsymmetric_tangent(x0, u, motion, &mut self.symmetric_part) || any
+        })
     }
 }
 

@@ -119,17 +119,12 @@ impl SparseMatrix {
         &self.values
     }
 
-    /// For every stored entry `(row, col)`, the storage index of `(col, row)`
-    /// (the pattern is structurally symmetric).
-    pub fn transpose_positions(&self) -> Vec<usize> {
-        let mut out = Vec::with_capacity(self.nnz());
-        for col in 0..self.dim() {
-            for p in self.symbolic.col_range(col) {
-                let row = self.symbolic.row_indices()[p];
-                out.push(self.position(col, row).expect("structurally symmetric pattern"));
-            }
-        }
-        out
+    /// Takes the values of a matrix of the same pattern.
+    ///
+    /// # Panics
+    /// If the number of stored entries differs.
+    pub fn copy_values_from(&mut self, other: &SparseMatrix) {
+        self.values.copy_from_slice(&other.values);
     }
 
     pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {

@@ -193,6 +193,9 @@ struct Pair {
 struct Response {
     force: SVector<f64, 12>,
     tangent: SMatrix<f64, 12, 12>,
+    /// The unsymmetric part of `tangent`: a sliding node's friction
+    /// following its pressure, `μ m ⊗ ∂p/∂x` (zero while sticking).
+    unsymmetric: SMatrix<f64, 12, 12>,
     pressure: f64,
     shear: Vector3<f64>,
     sticking: bool,
@@ -350,6 +353,7 @@ impl NodeToSurface {
         let mut force = -pair.grad * (pressure * area);
         let mut tangent =
             (pair.grad * pair.grad.transpose() * set.penalty - pair.hess * pressure) * area;
+        let mut unsymmetric = SMatrix::zeros();
         let mut shear = Vector3::zeros();
         let mut sticking = true;
         if set.friction > 0.0 {
@@ -367,17 +371,16 @@ impl NodeToSurface {
                 let m = trial / trial.norm();
                 shear = m * limit;
                 let d_pressure = -pair.grad.transpose() * set.penalty;
-                m * d_pressure * set.friction
-                    - (p - m * m.transpose())
-                        * d_slip
-                        * (limit * set.tangential_penalty / trial.norm())
+                unsymmetric = -pair.t_op.transpose() * (m * d_pressure * set.friction) * area;
+                -(p - m * m.transpose()) * d_slip * (limit * set.tangential_penalty / trial.norm())
             };
             force -= pair.t_op.transpose() * shear * area;
-            tangent -= pair.t_op.transpose() * d_traction * area;
+            tangent += unsymmetric - pair.t_op.transpose() * d_traction * area;
         }
         Some(Response {
             force,
             tangent,
+            unsymmetric,
             pressure,
             shear,
             sticking,
@@ -498,8 +501,22 @@ impl ContactInterface for NodeToSurface {
         }
     }
 
-    fn symmetric_tangent(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
-        self.settings.friction == 0.0 || self.active(x0, u, lambda).all(|(_, _, r)| r.sticking)
+    fn remove_unsymmetric_tangent(
+        &self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        tangent: &mut SparseMatrix,
+    ) -> bool {
+        if self.settings.friction == 0.0 {
+            return false;
+        }
+        let mut removed = false;
+        for (_, pair, r) in self.active(x0, u, lambda).filter(|(_, _, r)| !r.sticking) {
+            tangent.add_node_block(&pair.nodes[..pair.count], |p, q| -r.unsymmetric[(p, q)]);
+            removed = true;
+        }
+        removed
     }
 
     fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {

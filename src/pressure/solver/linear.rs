@@ -1,13 +1,13 @@
-//! Sparse direct solve of the Newton system with faer. The tangent is
-//! factored as `L D Lᵀ` of its symmetric part `(K + Kᵀ)/2` (supernodal,
-//! AMD ordering, no pivoting: the contact and rigid-load terms make it
-//! indefinite, and sliding friction makes `K` unsymmetric); GMRES on the
-//! full `K`, preconditioned by that factor, then gives the Newton step. LU
-//! of `K` is the fallback when GMRES does not converge (a large unsymmetric
-//! part or a broken-down pivot). Its cost is the reason: faer's LU orders
-//! columns for `KᵀK` (COLAMD) and takes ≈ 1 s on the 25 mm seated model
-//! (14 826 DOF), the symmetric factorization on AMD's ordering 0.14 s and
-//! the GMRES iterations 0.05–0.25 s. Symbolic factorizations depend
+//! Sparse direct solve of the Newton system with faer. The tangent `K` is
+//! indefinite (contact and rigid-load terms) and, while nodes slide with
+//! friction, unsymmetric. Its symmetric approximation `K_s` — `K` itself,
+//! or `K` less the sliding friction's dependence on the pressure — is
+//! factored as `L D Lᵀ` (supernodal, AMD ordering, no pivoting), and GMRES
+//! on `K`, preconditioned by that factor, gives the Newton step. LU of `K`
+//! is the fallback when GMRES does not converge (a broken-down pivot). Its
+//! cost is the reason: faer's LU orders columns for `KᵀK` (COLAMD) and
+//! takes ≈ 1 s on the 25 mm seated model (14 826 DOF), the symmetric
+//! factorization on AMD's ordering 0.14 s. Symbolic factorizations depend
 //! only on the pattern, so each is computed once and reused by every
 //! iteration and load step.
 
@@ -17,13 +17,12 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LdltRef, SymbolicCholesky, SymmetricOrdering,
 };
 use faer::sparse::linalg::solvers::{Lu, SpSolver, SymbolicLu};
-use faer::sparse::SparseColMatRef;
 use faer::{Conj, Parallelism, Side};
 
 /// Which factorization a solve used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Factorization {
-    /// `L D Lᵀ` of the symmetric part, refined against `K`.
+    /// `L D Lᵀ` of the symmetric approximation, GMRES on `K`.
     SymmetricPart,
     Lu,
 }
@@ -45,24 +44,22 @@ pub struct LinearSolver {
 /// factorizations.
 struct SymmetricPart {
     symbolic: SymbolicCholesky<usize>,
-    /// Storage index of the transposed entry of every stored entry.
-    transpose: Vec<usize>,
-    averaged: Vec<f64>,
     factor: Vec<f64>,
     stack: GlobalPodBuffer,
 }
 
 impl LinearSolver {
-    /// Solves `k x = b` in place of `b`; `symmetric` says whether `k` is
-    /// known to be symmetric (no averaging needed). A non-finite result is
-    /// an error.
+    /// Solves `k x = b` in place of `b`; `symmetric_part` is the symmetric
+    /// approximation of an unsymmetric `k` (`None`: `k` is symmetric). Only
+    /// the lower triangle of the factored matrix is read. A non-finite
+    /// result is an error.
     pub fn solve(
         &mut self,
         k: &SparseMatrix,
-        symmetric: bool,
+        symmetric_part: Option<&SparseMatrix>,
         b: &mut [f64],
     ) -> Result<Factorization, String> {
-        let used = if self.solve_symmetric_part(k, symmetric, b)? {
+        let used = if self.solve_symmetric_part(k, symmetric_part.unwrap_or(k), b)? {
             Factorization::SymmetricPart
         } else {
             self.solve_lu(k, b)?;
@@ -81,14 +78,14 @@ impl LinearSolver {
     fn solve_symmetric_part(
         &mut self,
         k: &SparseMatrix,
-        symmetric: bool,
+        symmetric_part: &SparseMatrix,
         b: &mut [f64],
     ) -> Result<bool, String> {
         if self.symmetric.is_none() {
             self.symmetric = Some(SymmetricPart::new(k)?);
         }
         let part = self.symmetric.as_mut().expect("set above");
-        part.factorize(k, symmetric);
+        part.factorize(symmetric_part);
         let mut x = vec![0.0; b.len()];
         let converged = gmres(
             |v, out| k.mul_vec(v, out),
@@ -138,30 +135,18 @@ impl SymmetricPart {
             .factorize_numeric_ldlt_req::<f64>(false, Parallelism::None)
             .and_then(|r| r.try_or(symbolic.solve_in_place_req::<f64>(1)?))
             .map_err(|e| format!("LDLT workspace: {e:?}"))?;
-        let transpose = k.transpose_positions();
         Ok(Self {
             factor: vec![0.0; symbolic.len_values()],
-            averaged: vec![0.0; k.nnz()],
             stack: GlobalPodBuffer::new(factor_req),
             symbolic,
-            transpose,
         })
     }
 
-    /// `L D Lᵀ` of `(K + Kᵀ)/2` (only its lower triangle is read).
-    fn factorize(&mut self, k: &SparseMatrix, symmetric: bool) {
-        let values = k.values();
-        if symmetric {
-            self.averaged.copy_from_slice(values);
-        } else {
-            for (p, a) in self.averaged.iter_mut().enumerate() {
-                *a = 0.5 * (values[p] + values[self.transpose[p]]);
-            }
-        }
-        let averaged = SparseColMatRef::new(k.symbolic(), self.averaged.as_slice());
+    /// `L D Lᵀ` of `k`'s lower triangle.
+    fn factorize(&mut self, k: &SparseMatrix) {
         self.symbolic.factorize_numeric_ldlt::<f64>(
             &mut self.factor,
-            averaged,
+            k.as_faer(),
             Side::Lower,
             Default::default(),
             Parallelism::None,
@@ -181,9 +166,9 @@ impl SymmetricPart {
 
 /// Right-preconditioned GMRES (no restart) for `K x = b` from `x = 0`:
 /// `apply(v, out)` is `out = K v`, `precondition(v)` replaces `v` by
-/// `M⁻¹ v`. With `M` the symmetric part, `K M⁻¹` is the identity plus the
-/// few soft modes where the unsymmetric part dominates, which a stationary
-/// refinement would amplify and GMRES removes in a few iterations. `true`
+/// `M⁻¹ v`. With `M = K_s`, `K M⁻¹` is the identity plus the sliding
+/// friction's coupling, which a stationary refinement could amplify and
+/// GMRES removes in a few iterations. `true`
 /// when the tolerance was reached within [`MAX_KRYLOV`] iterations.
 fn gmres(
     apply: impl Fn(&[f64], &mut [f64]),
@@ -287,41 +272,35 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
-    /// SPD, symmetric indefinite and unsymmetric → `L D Lᵀ` of the
-    /// symmetric part with GMRES; GMRES too slow → LU; singular → error,
-    /// never a NaN increment.
+    /// SPD, symmetric indefinite and unsymmetric (preconditioned by its
+    /// symmetric terms) → `L D Lᵀ` with GMRES; GMRES too slow → LU;
+    /// singular → error, never a NaN increment.
     #[test]
     fn symmetric_part_with_lu_fallback() {
         let b: Vec<f64> = (0..6).map(|i| 1.0 + i as f64).collect();
         let coupling = |p: usize, q: usize| 0.1 / (1.0 + p as f64 + q as f64);
-        let cases: [(f64, f64, Factorization); 3] = [
-            (4.0, 0.0, Factorization::SymmetricPart),
-            (-4.0, 0.0, Factorization::SymmetricPart),
-            (4.0, 8.0, Factorization::SymmetricPart),
-        ];
-        for (diag3, skew, expected) in cases {
-            let symmetric = skew == 0.0;
-            let k = matrix(|p, q| {
-                let d = if p == q {
-                    if p == 3 {
-                        diag3
-                    } else {
-                        2.0 + p as f64
-                    }
-                } else {
-                    0.0
-                };
-                d + coupling(p, q) + if p < q { skew } else if p > q { -skew } else { 0.0 }
-            });
+        for (diag3, skew) in [(4.0, 0.0), (-4.0, 0.0), (4.0, 8.0)] {
+            let k_with = |skew: f64| {
+                matrix(|p, q| {
+                    let d = match (p == q, p == 3) {
+                        (false, _) => 0.0,
+                        (true, true) => diag3,
+                        (true, false) => 2.0 + p as f64,
+                    };
+                    d + coupling(p, q) + (q as f64 - p as f64).signum() * skew
+                })
+            };
+            let (k, symmetric_part) = (k_with(skew), k_with(0.0));
+            let preconditioner = (skew != 0.0).then_some(&symmetric_part);
             let mut x = b.clone();
             let used = LinearSolver::default()
-                .solve(&k, symmetric, &mut x)
+                .solve(&k, preconditioner, &mut x)
                 .unwrap();
-            assert_eq!(used, expected);
+            assert_eq!(used, Factorization::SymmetricPart);
             assert!(residual(&k, &x, &b) < 1e-9, "{diag3} {skew}");
         }
-        // Skew-symmetric and regular (even order): the symmetric part is
-        // zero (faer's factor then acts as the identity) and GMRES needs more
+        // Skew-symmetric and regular (even order) with a zero symmetric
+        // approximation (faer's factor then acts as the identity): GMRES needs more
         // than MAX_KRYLOV iterations for 60 scattered eigenvalues.
         let mut rng = crate::random::Rng::new(3);
         let upper: Vec<f64> = (0..60 * 60).map(|_| rng.uniform() - 0.5).collect();
@@ -329,13 +308,14 @@ mod tests {
         let skew = dense(20, |p, q| (q as f64 - p as f64).signum() * entry(p, q));
         let b60: Vec<f64> = (0..60).map(|i| 1.0 + i as f64).collect();
         let mut x = b60.clone();
-        let used = LinearSolver::default().solve(&skew, false, &mut x).unwrap();
+        let zero = dense(20, |_, _| 0.0);
+        let used = LinearSolver::default().solve(&skew, Some(&zero), &mut x).unwrap();
         assert_eq!(used, Factorization::Lu);
         assert!(residual(&skew, &x, &b60) < 1e-9);
         let singular = matrix(|p, q| if p == q && p != 2 { 1.0 } else { 0.0 });
         let mut x = b.clone();
         assert!(LinearSolver::default()
-            .solve(&singular, true, &mut x)
+            .solve(&singular, None, &mut x)
             .is_err());
     }
 }
