@@ -74,7 +74,7 @@
     <ScalarVariable name="occupant.tissue.stiffness_factor" valueReference="7" description="Factor on the soft tissue's Mooney-Rivlin coefficients A1 = 1.65 kPa, A2 = 3.35 kPa (nu = 0.49 kept)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.05" max="20" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="occupant.skin.modulus" valueReference="8" description="Young's modulus of the skin layer (nu = 0.46)" causality="parameter" variability="fixed">
+    <ScalarVariable name="occupant.skin.modulus" valueReference="8" description="Young's modulus of the skin membrane (2 mm, nu = 0.46)" causality="parameter" variability="fixed">
       <Real unit="Pa" min="10000" max="10000000" start="150000"/>
     </ScalarVariable>
     <ScalarVariable name="occupant.mass" valueReference="9" description="Body mass; 67.8 % of it loads the pelvis, 6.1 % each knee" causality="parameter" variability="fixed">
@@ -90,7 +90,7 @@
       <Real unit="m" min="0.11" max="0.22" start="0.16"/>
     </ScalarVariable>
     <ScalarVariable name="occupant.tissue_under_tuberosities" valueReference="13" description="Unloaded soft tissue between the ischial tuberosities and the skin" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.012" max="0.045" start="0.025"/>
+      <Real unit="m" min="0.015" max="0.06" start="0.039"/>
     </ScalarVariable>
     <ScalarVariable name="occupant.pelvis.tilt" valueReference="14" description="Settled backward pelvis rotation (backward positive)" causality="parameter" variability="fixed">
       <Real unit="rad" min="-0.2" max="0.2" start="0"/>

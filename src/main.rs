@@ -40,9 +40,10 @@ const USAGE: &str = "usage: seatcomfort <command>
   pressure-response [--size MM]
                               the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
                               direct solves halfway between the samples, at MM mm (default 25)
-  pressure-sensitivity [--size MM]
+  pressure-sensitivity [--size MM] [--set NAME=VALUE ...]
                               export, then thesis Table 6.3 (cushion width, depth, thickness, stiffness, friction) through
-                              ButtocksPressure.fmu at MM mm (default 25), next to the thesis
+                              ButtocksPressure.fmu at MM mm (default 25), next to the thesis; --set gives every variant
+                              a further FMU parameter (e.g. --set occupant.tissue_under_tuberosities=0.025)
   coupled [--size MM] [--seat rigid|standard] [--out FILE]
                               export, then the thesis sweep through HumanSeatVibration (multibody, rigid seat) driving
                               ButtocksPressure with its seat acceleration: pressure, area and shear per frequency band;
@@ -198,13 +199,15 @@ fn sensitivity() -> Result<(), String> {
     Ok(())
 }
 
-/// Thesis Table 6.3 through the ButtocksPressure FMU at element size `size` (m).
-fn pressure_sensitivity(size: f64) -> Result<(), String> {
+/// Thesis Table 6.3 through the ButtocksPressure FMU at element size `size`
+/// (m), with further FMU parameters `settings` on every variant.
+fn pressure_sensitivity(size: f64, settings: &[(&str, f64)]) -> Result<(), String> {
     use seatcomfort::analysis::pressure_study::{self as study, METRICS, TABLE_6_3};
     export(&repository().join("fmu"))?;
     let fmu = Fmu::load(&repository().join("fmu/ButtocksPressure.fmu"))?;
     let start = Instant::now();
-    let (reference, rows) = study::table_6_3(&fmu, &[("mesh.element_size", size)])?;
+    let parameters: Vec<(&str, f64)> = std::iter::once(("mesh.element_size", size)).chain(settings.iter().copied()).collect();
+    let (reference, rows) = study::table_6_3(&fmu, &parameters)?;
     println!(
         "Thesis Table 6.3 through ButtocksPressure.fmu ({:.0} mm mesh, {:.0} s): reference seat 480 x 550 x 60 mm, friction 0.3",
         size * 1e3,
@@ -412,6 +415,17 @@ fn option<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
     args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).map(String::as_str)
 }
 
+/// Every `--set NAME=VALUE` of the command line (FMU parameters).
+fn parameter_settings(args: &[String]) -> Result<Vec<(&str, f64)>, String> {
+    args.windows(2)
+        .filter(|w| w[0] == "--set")
+        .map(|w| {
+            let (name, value) = w[1].split_once('=').ok_or_else(|| format!("--set {}: use NAME=VALUE", w[1]))?;
+            value.parse().map(|v| (name, v)).map_err(|e| format!("--set {}: {e}", w[1]))
+        })
+        .collect()
+}
+
 /// `--size MM` in metres.
 fn millimetres(args: &[String], default_mm: f64) -> Result<f64, String> {
     option(args, "--size")
@@ -563,7 +577,7 @@ fn main() -> ExitCode {
             let seat = option(&args, "--seat").unwrap_or("rigid");
             coupled(size, seat, &option(&args, "--out").map_or_else(|| repository().join("coupled.csv"), PathBuf::from))
         }),
-        Some("pressure-sensitivity") => millimetres(&args, 25.0).and_then(pressure_sensitivity),
+        Some("pressure-sensitivity") => millimetres(&args, 25.0).and_then(|size| pressure_sensitivity(size, &parameter_settings(&args)?)),
         Some("pressure-response") => millimetres(&args, 25.0).and_then(pressure_response),
         Some("chapter5") => millimetres(&args, 25.0).and_then(|size| {
             let kind = if args.iter().any(|a| a == "--tet10") {

@@ -12,8 +12,8 @@ pub(crate) mod tests;
 pub use sparse::SparseMatrix;
 
 use super::element::{
-    tet10_internal_force_and_stiffness, tet10_nodal_volumes, tet4_internal_force_and_stiffness,
-    tet4_nodal_volumes, ElementError, Kernel,
+    membrane_force_and_stiffness, tet10_internal_force_and_stiffness, tet10_nodal_volumes,
+    tet4_internal_force_and_stiffness, tet4_nodal_volumes, ElementError, Kernel, MembraneSection,
 };
 use super::material::Material;
 use super::mesh::{ElementKind, Mesh};
@@ -28,9 +28,19 @@ pub struct Section {
     pub density: f64,
 }
 
+/// Membrane triangles (mesh node ids) sharing the solid's nodes, e.g. a
+/// skin on its surface, with their section and mass density (kg/m³).
+pub struct MembraneLayer {
+    pub triangles: Vec<[usize; 3]>,
+    pub section: MembraneSection,
+    pub density: f64,
+}
+
 /// An element that could not be evaluated.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AssemblyError {
+    /// Tetrahedron index; past the tetrahedra, the membrane triangles
+    /// count on in layer order.
     pub element: usize,
     pub error: ElementError,
 }
@@ -57,6 +67,7 @@ pub struct Model {
     pub dirichlet: Vec<(usize, f64)>,
     /// Rigid bodies whose DOFs follow the nodal ones (see [`RigidBodies::dof`]).
     pub rigid: RigidBodies,
+    pub membranes: Vec<MembraneLayer>,
 }
 
 impl Model {
@@ -76,6 +87,7 @@ impl Model {
             nodal_forces: Vec::new(),
             dirichlet: Vec::new(),
             rigid: RigidBodies::default(),
+            membranes: Vec::new(),
         }
     }
 
@@ -130,8 +142,9 @@ impl Model {
     /// each) and extra coupled node groups.
     pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
+        let membranes = self.membrane_triangles().map(|(_, t)| t.as_slice());
         let rigid = self.rigid.couplings(&self.mesh, extra);
-        let extra = extra.iter().chain(&rigid).map(Vec::as_slice);
+        let extra = extra.iter().chain(&rigid).map(Vec::as_slice).chain(membranes);
         let pseudo_nodes = self.rigid.dof_count() / 3;
         SparseMatrix::with_node_groups(self.mesh.nodes.len() + pseudo_nodes, elements.chain(extra))
     }
@@ -159,10 +172,27 @@ impl Model {
                 }
             }
         }
+        for (layer, t) in self.membrane_triangles() {
+            let x = t.map(|n| self.mesh.nodes[n]);
+            let weight = self.gravity * (layer.density * layer.section.thickness / 6.0)
+                * (x[1] - x[0]).cross(&(x[2] - x[0])).norm();
+            for n in t {
+                for i in 0..3 {
+                    f[3 * n + i] += weight[i];
+                }
+            }
+        }
         for &(dof, value) in &self.nodal_forces {
             f[dof] += value;
         }
         Ok(f)
+    }
+
+    /// Every membrane triangle with its layer.
+    fn membrane_triangles(&self) -> impl Iterator<Item = (&MembraneLayer, &[usize; 3])> {
+        self.membranes
+            .iter()
+            .flat_map(|layer| layer.triangles.iter().map(move |t| (layer, t)))
     }
 
     /// Internal force `f_int(u)` into `force` and, if given, the tangent
@@ -183,15 +213,40 @@ impl Model {
                 tet4_internal_force_and_stiffness,
                 u,
                 force,
-                tangent,
+                tangent.as_deref_mut(),
             ),
             ElementKind::Tet10 => self.assemble_elements::<10, 30>(
                 tet10_internal_force_and_stiffness,
                 u,
                 force,
-                tangent,
+                tangent.as_deref_mut(),
             ),
+        }?;
+        self.assemble_membranes(u, force, tangent)
+    }
+
+    fn assemble_membranes(
+        &self,
+        u: &[f64],
+        force: &mut [f64],
+        mut tangent: Option<&mut SparseMatrix>,
+    ) -> Result<(), AssemblyError> {
+        let first = self.mesh.element_count();
+        for (k, (layer, t)) in self.membrane_triangles().enumerate() {
+            let x0 = t.map(|n| self.mesh.nodes[n]);
+            let ue = t.map(|n| Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]));
+            let (fe, ke) = membrane_force_and_stiffness(&layer.section, &x0, &ue)
+                .map_err(|error| AssemblyError { element: first + k, error })?;
+            for (a, &n) in t.iter().enumerate() {
+                for i in 0..3 {
+                    force[3 * n + i] += fe[3 * a + i];
+                }
+            }
+            if let Some(k) = tangent.as_deref_mut() {
+                k.add_node_block(t, |p, q| ke[(p, q)]);
+            }
         }
+        Ok(())
     }
 
     fn assemble_elements<const N: usize, const D: usize>(

@@ -79,8 +79,12 @@ pub struct ButtocksParameters {
     pub hip_breadth: f64,
     /// Thigh thickness (thigh clearance): 160 mm, Pheasant (1996) as above.
     pub thigh_thickness: f64,
-    /// Unloaded soft tissue between the tuberosities and the skin: 25 mm,
-    /// mid-range of the 20–30 mm reported from seated MRI/ultrasound.
+    /// Unloaded soft tissue between the tuberosities and the skin: 39 mm,
+    /// the 38.8 mm before loading of the PIPER adult comfort model (Liu,
+    /// Beillas, Ding & Wang, *Front. Bioeng. Biotechnol.* 11:1170768, 2023,
+    /// Table 4; 15.4 mm loaded). Seated MRI on foam measures the loaded
+    /// thickness: 5.6–32.1 mm (Sonenblum et al., *J. Tissue Viability* 29,
+    /// 2020).
     pub tissue_under_tuberosities: f64,
     /// Height of the upper cut above the seat (m); the trunk above it is
     /// represented by the pelvis body's load.
@@ -97,7 +101,7 @@ impl Default for ButtocksParameters {
             tuberosity_spacing: 0.112,
             hip_breadth: 0.36,
             thigh_thickness: 0.16,
-            tissue_under_tuberosities: 0.025,
+            tissue_under_tuberosities: 0.039,
             top: 0.15,
             thigh_length: 0.30,
         }
@@ -253,8 +257,8 @@ impl ButtocksGeometry {
         union_level(&self.skin, p)
     }
 
-    /// TET4 voxel mesh with element size `size` (m): regions soft tissue and
-    /// skin layer, bone node/face sets named as [`BONES`], `"skin"`, and the
+    /// TET4 voxel mesh with element size `size` (m): one soft-tissue region,
+    /// bone node/face sets named as [`BONES`], `"skin"`, and the
     /// cut planes `"z+"` (top, at `top` rounded to whole cells) and `"y+"`
     /// (thighs). Skin and bone nodes are snapped onto the shapes' surfaces
     /// ([`snap_to_surfaces`]), cut-plane nodes stay in their planes.

@@ -12,12 +12,15 @@
 //!
 //! TET10 (quadratic, 4 Gauss points) is the element for the nearly
 //! incompressible soft tissue (ν = 0.49), for which linear TET4 locks;
-//! TET4 is provided for cushions, skin layers and comparisons.
+//! TET4 is provided for cushions and comparisons. A triangular membrane
+//! ([`membrane_force_and_stiffness`]) carries the skin.
 
+mod membrane;
 mod shape;
 #[cfg(test)]
 mod tests;
 
+pub use membrane::{membrane_force_and_stiffness, membrane_strain_energy, MembraneSection};
 pub use shape::{Shape, Tet10, Tet4, TET10_EDGES};
 
 use super::material::{Kinematics, Material};

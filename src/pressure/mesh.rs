@@ -20,7 +20,7 @@ pub use gmsh::{read_msh, MshError};
 mod voxel;
 
 pub use structured::{paraboloid_block, structured_box};
-pub use voxel::{voxel_mesh, Voxel, VoxelGrid, SKIN_REGION, TISSUE_REGION};
+pub use voxel::{voxel_mesh, Voxel, VoxelGrid, TISSUE_REGION};
 
 use super::element::TET10_EDGES;
 use nalgebra::Vector3;

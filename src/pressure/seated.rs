@@ -14,7 +14,8 @@
 //! | parameter | value | source |
 //! | --- | --- | --- |
 //! | soft tissue | Mooney–Rivlin `A1 = 1.65 kPa`, `A2 = 3.35 kPa`, `ν = 0.49` | thesis §5.2.3 |
-//! | skin | `E = 0.15 MPa`, `ν = 0.46`, `ρ = 1100 kg/m³` (St. Venant–Kirchhoff) | thesis §5.2.3 |
+//! | skin | `E = 0.15 MPa`, `ν = 0.46`, `ρ = 1100 kg/m³` (St. Venant–Kirchhoff membrane) | thesis §5.2.3 |
+//! | skin thickness | 2 mm | assumption: buttock epidermis + dermis ≈ 1.5–2.5 mm; the thesis's skin shells give none |
 //! | tissue density | 1000 kg/m³ | water-like fat and muscle (assumption) |
 //! | body mass | 75 kg | thesis volunteer, §5.4 |
 //! | head, arms, trunk | 67.8 % of body mass on the pelvis | Winter (2009) Table 4.1 |
@@ -41,14 +42,14 @@ mod tests;
 pub use output::write_case;
 pub use sensors::{SensorMap, SENSORS};
 
-use super::assembly::{Model, Section};
+use super::assembly::{MembraneLayer, Model, Section};
 use super::buttocks::{ButtocksGeometry, ButtocksParameters};
 use super::contact::{
     contact_area, total_force, ContactSettings, Master, NodeContact, NodeToSurface,
 };
-use super::element::{tet10_cauchy_stress, tet4_cauchy_stress};
+use super::element::{tet10_cauchy_stress, tet4_cauchy_stress, MembraneSection};
 use super::material::{
-    CompressibleMooneyRivlin, Hyperfoam, HyperfoamTerm, StVenantKirchhoff, CUSHION_NU,
+    CompressibleMooneyRivlin, Hyperfoam, HyperfoamTerm, CUSHION_NU,
     SOFT_CUSHION_E,
 };
 use super::mesh::{structured_box, ElementKind, Mesh, TISSUE_REGION};
@@ -67,8 +68,12 @@ const LOWER_LEG_MASS_FRACTION: f64 = 0.0465 + 0.0145;
 /// Soft-tissue density (kg/m³), water-like lumped fat and muscle.
 const TISSUE_DENSITY: f64 = 1000.0;
 /// Skin: linear elastic `E = 0.15 MPa`, `ν = 0.46`, `ρ = 1100 kg/m³`
-/// (thesis §5.2.3), here as St. Venant–Kirchhoff for large rotations.
+/// (thesis §5.2.3), here as St. Venant–Kirchhoff for large rotations, on
+/// membranes over the whole skin surface like the thesis's skin shells
+/// (§5.2.1), 2 mm thick (the thesis gives no thickness; epidermis and
+/// dermis of the buttock are about 1.5–2.5 mm).
 const SKIN: (f64, f64, f64) = (0.15e6, 0.46, 1100.0);
+const SKIN_THICKNESS: f64 = 0.002;
 /// Friction skin–seat (thesis Ch. 6 reference seat).
 pub const FRICTION: f64 = 0.3;
 
@@ -279,10 +284,6 @@ impl SeatedCase {
                 material: Box::new(self.tissue()),
                 density: TISSUE_DENSITY,
             },
-            Section {
-                material: Box::new(StVenantKirchhoff::new(self.skin_modulus, SKIN.1)),
-                density: SKIN.2,
-            },
         ];
         if let Seat::Cushion(cushion) = self.seat {
             let size = cushion.size;
@@ -305,7 +306,17 @@ impl SeatedCase {
             Seat::Cushion(_) => Master::surface(&mesh, &mesh.face_sets["cushion/z+"]),
         };
         let contact = NodeToSurface::new(&mesh, &skin_faces, master, contact_settings(self.friction));
+        let skin = MembraneLayer {
+            triangles: mesh.surface_triangles(&mesh.face_sets["skin"]),
+            section: MembraneSection {
+                thickness: SKIN_THICKNESS,
+                young: self.skin_modulus,
+                poisson: SKIN.1,
+            },
+            density: SKIN.2,
+        };
         let mut model = Model::new(mesh, sections);
+        model.membranes.push(skin);
         model.gravity = Vector3::new(0.0, 0.0, -GRAVITY);
         if matches!(self.seat, Seat::Cushion(_)) {
             (0..3).for_each(|i| model.prescribe("cushion/z-", i, 0.0));

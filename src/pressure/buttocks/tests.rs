@@ -4,7 +4,6 @@
 
 use super::*;
 use crate::pressure::mesh::quality;
-use crate::pressure::mesh::SKIN_REGION;
 
 fn mesh_volume(mesh: &Mesh) -> f64 {
     (0..mesh.element_count())
@@ -44,8 +43,7 @@ fn voxel_mesh_of_a_superellipsoid_has_its_analytic_volume() {
     let (v, exact) = (mesh_volume(&mesh), shape.volume());
     eprintln!("superellipsoid: mesh {v:.6e} m³, analytic {exact:.6e} m³");
     assert!((v / exact - 1.0).abs() < 0.01, "{v} vs {exact}");
-    let skin: usize = mesh.regions.iter().filter(|&&r| r == SKIN_REGION).count();
-    assert!(skin > 0 && skin < mesh.element_count());
+    assert!(mesh.face_sets["skin"].len() > 0);
 }
 
 /// The 10 mm buttocks mesh: tissue volume within 2 % of a 2.5 mm midpoint
@@ -107,5 +105,5 @@ fn buttocks_mesh_matches_its_shape_and_is_reproducible() {
     );
     assert!(q.min_dihedral_deg >= 15.0 - 1e-9, "{q:?}");
     assert!(on_skin > 7 * skin.len() / 10, "{on_skin} of {}", skin.len());
-    assert_eq!((mesh.nodes.len(), mesh.element_count()), (20_038, 97_056));
+    assert_eq!((mesh.nodes.len(), mesh.element_count()), (20_304, 98_688));
 }

@@ -5,9 +5,9 @@
 //! Boundaries are staircases of cell faces — coarse, but robust and exactly
 //! reproducible.
 //!
-//! Output sets: face set `"skin"` (tissue faces towards outside cells),
-//! `"skin_layer"` region (tetrahedra with a skin face — a one-element-thick
-//! shell for a skin material), for each body its tissue-side face set and
+//! Output sets: one region of soft tissue, face set `"skin"` (tissue faces
+//! towards outside cells, where a skin membrane can go), for each body its
+//! tissue-side face set and
 //! node set (the body surface), and for faces on the grid box the side
 //! names `"x-"` … `"z+"` (cut planes of a truncated model).
 
@@ -40,9 +40,8 @@ impl VoxelGrid {
     }
 }
 
-/// Region ids of the mesh.
+/// Region id of the soft tissue, the voxel mesh's only region.
 pub const TISSUE_REGION: usize = 0;
-pub const SKIN_REGION: usize = 1;
 
 /// Meshes the tissue cells of `grid` (see the module docs); `bodies` names
 /// the [`Voxel::Body`] indices.
@@ -110,7 +109,6 @@ pub fn voxel_mesh(
         .collect();
     connectivity.iter_mut().for_each(|p| *p = node_of[*p]);
     let mut mesh = Mesh::new(ElementKind::Tet4, nodes, connectivity, "soft_tissue");
-    mesh.region_names.push("skin_layer".to_owned());
     let neighbour = |cell: [usize; 3], axis: usize, high: bool| -> Option<Voxel> {
         let mut c = cell;
         if high {
@@ -132,10 +130,7 @@ pub fn voxel_mesh(
             };
             let name = match neighbour(cell, axis, high) {
                 None => SIDE_NAMES[axis][usize::from(high)].to_owned(),
-                Some(Voxel::Outside) => {
-                    mesh.regions[element] = SKIN_REGION;
-                    "skin".to_owned()
-                }
+                Some(Voxel::Outside) => "skin".to_owned(),
                 Some(Voxel::Body(b)) => bodies[b].to_owned(),
                 Some(Voxel::Tissue) => continue,
             };
