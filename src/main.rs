@@ -40,6 +40,9 @@ const USAGE: &str = "usage: seatcomfort <command>
   pressure-response [--size MM]
                               the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
                               direct solves halfway between the samples, at MM mm (default 25)
+  mesh-convergence [--sizes MM,MM,...]
+                              the reference model on the rigid surface at each element size (default 35,30,25,20,15,12,10):
+                              peak and mean pressure, contact area, von Mises under the tuberosities, solve time
   pressure-sensitivity [--size MM] [--set NAME=VALUE ...]
                               export, then thesis Table 6.3 (cushion width, depth, thickness, stiffness, friction) through
                               ButtocksPressure.fmu at MM mm (default 25), next to the thesis; --set gives every variant
@@ -437,6 +440,32 @@ fn millimetres(args: &[String], default_mm: f64) -> Result<f64, String> {
 /// Thesis Ch. 5 cases: each metric next to the thesis's, files into `out`.
 /// A case that does not converge is reported and the others still run
 /// (all compare with the first, the rigid reference, which must converge).
+/// The reference model on the rigid surface at each element size (m):
+/// the peak pressure's mesh convergence.
+fn mesh_convergence(sizes: &[f64]) -> Result<(), String> {
+    use seatcomfort::pressure::seated::{Seat, SeatedCase};
+    println!("rigid surface, reference model (TET4)");
+    println!("{:>7} {:>7} {:>8} {:>11} {:>12} {:>10} {:>11} {:>8}", "size mm", "nodes", "elements", "max p kPa", "mean p kPa", "area cm2", "vM IT kPa", "time s");
+    for &size in sizes {
+        let start = Instant::now();
+        match SeatedCase::reference(Seat::RigidPlane, size, ElementKind::Tet4).solve() {
+            Ok(r) => println!(
+                "{:>7.0} {:>7} {:>8} {:>11.1} {:>12.2} {:>10.0} {:>11.1} {:>8.1}",
+                size * 1e3,
+                r.nodes,
+                r.elements,
+                r.max_pressure / 1e3,
+                r.mean_pressure / 1e3,
+                r.contact_area * 1e4,
+                r.peak_von_mises_under_tuberosities / 1e3,
+                start.elapsed().as_secs_f64()
+            ),
+            Err(e) => println!("{:>7.0} {e}", size * 1e3),
+        }
+    }
+    Ok(())
+}
+
 fn chapter5(size: f64, kind: ElementKind, out: &Path) -> Result<(), String> {
     use seatcomfort::pressure::seated::chapter5::{chapter5_cases, compare};
     let mut rigid = None;
@@ -579,6 +608,13 @@ fn main() -> ExitCode {
         }),
         Some("pressure-sensitivity") => millimetres(&args, 25.0).and_then(|size| pressure_sensitivity(size, &parameter_settings(&args)?)),
         Some("pressure-response") => millimetres(&args, 25.0).and_then(pressure_response),
+        Some("mesh-convergence") => {
+            let sizes = option(&args, "--sizes").unwrap_or("35,30,25,20,15,12,10");
+            match sizes.split(',').map(str::parse::<f64>).collect::<Result<Vec<_>, _>>() {
+                Ok(mm) if mm.iter().all(|&m| m > 0.0) => mesh_convergence(&mm.iter().map(|m| m * 1e-3).collect::<Vec<_>>()),
+                _ => Err(format!("--sizes takes positive element sizes in mm, comma-separated\n{USAGE}")),
+            }
+        }
         Some("chapter5") => millimetres(&args, 25.0).and_then(|size| {
             let kind = if args.iter().any(|a| a == "--tet10") {
                 ElementKind::Tet10

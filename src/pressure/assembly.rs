@@ -18,7 +18,7 @@ use super::element::{
 use super::material::Material;
 use super::mesh::{ElementKind, Mesh};
 use super::rigid::RigidBodies;
-use nalgebra::Vector3;
+use nalgebra::{SMatrix, SVector, Vector3};
 use std::fmt;
 
 /// Material and mass density of one mesh region.
@@ -237,14 +237,7 @@ impl Model {
             let ue = t.map(|n| Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]));
             let (fe, ke) = membrane_force_and_stiffness(&layer.section, &x0, &ue)
                 .map_err(|error| AssemblyError { element: first + k, error })?;
-            for (a, &n) in t.iter().enumerate() {
-                for i in 0..3 {
-                    force[3 * n + i] += fe[3 * a + i];
-                }
-            }
-            if let Some(k) = tangent.as_deref_mut() {
-                k.add_node_block(t, |p, q| ke[(p, q)]);
-            }
+            scatter(t, &fe, &ke, force, tangent.as_deref_mut());
         }
         Ok(())
     }
@@ -263,16 +256,27 @@ impl Model {
             let material = self.sections[self.mesh.regions[e]].material.as_ref();
             let (fe, ke) =
                 kernel(&x0, &ue, material).map_err(|error| AssemblyError { element: e, error })?;
-            for (a, &n) in conn.iter().enumerate() {
-                for i in 0..3 {
-                    force[3 * n + i] += fe[3 * a + i];
-                }
-            }
-            if let Some(k) = tangent.as_deref_mut() {
-                k.add_node_block(conn, |p, q| ke[(p, q)]);
-            }
+            scatter(conn, &fe, &ke, force, tangent.as_deref_mut());
         }
         Ok(())
+    }
+}
+
+/// Adds an element's force `fe` and tangent `ke` (node-major over `nodes`).
+fn scatter<const D: usize>(
+    nodes: &[usize],
+    fe: &SVector<f64, D>,
+    ke: &SMatrix<f64, D, D>,
+    force: &mut [f64],
+    tangent: Option<&mut SparseMatrix>,
+) {
+    for (a, &n) in nodes.iter().enumerate() {
+        for i in 0..3 {
+            force[3 * n + i] += fe[3 * a + i];
+        }
+    }
+    if let Some(k) = tangent {
+        k.add_node_block(nodes, |p, q| ke[(p, q)]);
     }
 }
 

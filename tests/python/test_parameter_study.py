@@ -26,6 +26,23 @@ def test_factorial_design_runs_on_two_workers_and_reports_failed_points(tmp_path
     assert "4 of 6 points ran" in result.stdout and "point 4" in result.stdout
 
 
+def test_pressure_design_settles_each_point_and_reports_the_refused_one(tmp_path):
+    """ButtocksPressure on the rigid surface (35 mm mesh): a heavier occupant
+    presses harder; an out-of-range mass is a failed point with the reason."""
+    out = tmp_path / "pressure.csv"
+    result = subprocess.run([sys.executable, str(TOOL), "--model", "pressure", "--factor", "occupant.mass=60,90,500",
+                             "--set", "seat.cushion.material=1", "--set", "mesh.element_size=0.035",
+                             "--workers", "2", "--out", str(out)],
+                            capture_output=True, text=True, check=True)
+    rows = {float(r["occupant.mass"]): r for r in csv.DictReader(out.open())}
+    assert "occupant.mass = 500 kg is outside its range" in rows[500.0]["error"]
+    light, heavy = rows[60.0], rows[90.0]
+    assert not light["error"] and not heavy["error"]
+    assert float(heavy["seat.force_z"]) > 1.3 * float(light["seat.force_z"]) > 0
+    assert float(heavy["pressure.max"]) > float(light["pressure.max"])
+    assert "2 of 3 points ran" in result.stdout
+
+
 def test_latin_hypercube_puts_one_point_in_every_stratum():
     sys.path.insert(0, str(TOOL.parent))
     from parameter_study import design

@@ -111,11 +111,7 @@ fn buttocks_on_rigid_plane() {
 /// (120 %, asserted above 105 %) on the rigid surface.
 #[test]
 fn softer_tissue_raises_peak_pressure_and_area() {
-    let soft = SeatedCase {
-        tissue_stiffness_factor: 0.1,
-        ..case(Seat::RigidPlane, 0.025)
-    };
-    let soft = solve_and_check("tissue x0.1, rigid plane 25 mm", &soft);
+    let soft = rigid_plane_with_tissue(0.1);
     let rigid = rigid_reference();
     assert!(soft.max_pressure > 1.2 * rigid.max_pressure);
     assert!(soft.contact_area > 1.05 * rigid.contact_area);
@@ -125,12 +121,17 @@ fn softer_tissue_raises_peak_pressure_and_area() {
 /// (thesis §5.6.2 SI-RS: 110 %).
 #[test]
 fn stiffer_tissue_raises_peak_pressure() {
-    let stiff = SeatedCase {
-        tissue_stiffness_factor: 10.0,
+    assert!(rigid_plane_with_tissue(10.0).max_pressure > rigid_reference().max_pressure);
+}
+
+/// The reference model on the rigid plane at 25 mm with the tissue
+/// stiffness × `factor`, solved and checked.
+fn rigid_plane_with_tissue(factor: f64) -> SeatedResult {
+    let c = SeatedCase {
+        tissue_stiffness_factor: factor,
         ..case(Seat::RigidPlane, 0.025)
     };
-    let stiff = solve_and_check("tissue x10, rigid plane 25 mm", &stiff);
-    assert!(stiff.max_pressure > rigid_reference().max_pressure);
+    solve_and_check(&format!("tissue x{factor}, rigid plane 25 mm"), &c)
 }
 
 /// Thesis Fig. 5.7 (reference model, soft vs rigid seat): on the soft
