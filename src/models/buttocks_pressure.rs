@@ -49,6 +49,13 @@ pub struct ButtocksPressure {
     outputs: PressureOutputs,
 }
 
+/// Start values of the four anthropometric parameters: the geometry's
+/// defaults ([`ButtocksParameters::DEFAULT`]), in parameter order.
+const ANTHROPOMETRY: [f64; 4] = {
+    let p = ButtocksParameters::DEFAULT;
+    [p.tuberosity_spacing, p.hip_breadth, p.thigh_thickness, p.tissue_under_tuberosities]
+};
+
 const MATERIAL_RIGID: i32 = 1;
 const MATERIAL_THESIS_SOFT: i32 = 2;
 const MATERIAL_SEAT_FOAM: i32 = 3;
@@ -121,13 +128,13 @@ fn fixed_variables() -> Vec<Variable<ButtocksPressure>> {
             "Young's modulus of the skin membrane (2 mm, nu = 0.46)", "thesis 5.2.3"),
         parameter!(9, "occupant.mass", Fixed, "kg", [40.0, 150.0], 75.0, occupant_mass_kg,
             "Body mass; 67.8 % of it loads the pelvis, 6.1 % each knee", "thesis 5.4 volunteer; fractions Winter (2009) Table 4.1"),
-        parameter!(10, "occupant.tuberosity_spacing", Fixed, "m", [0.08, 0.16], 0.112, anthropometry_m[0],
+        parameter!(10, "occupant.tuberosity_spacing", Fixed, "m", [0.08, 0.16], ANTHROPOMETRY[0], anthropometry_m[0],
             "Distance between the ischial tuberosity centres", "seated-pressure and pelvimetry studies, 100-130 mm"),
-        parameter!(11, "occupant.hip_breadth", Fixed, "m", [0.28, 0.48], 0.36, anthropometry_m[1],
+        parameter!(11, "occupant.hip_breadth", Fixed, "m", [0.28, 0.48], ANTHROPOMETRY[1], anthropometry_m[1],
             "Seated hip breadth", "Pheasant, Bodyspace (1996) Table 10.1, 50th percentile male"),
-        parameter!(12, "occupant.thigh_thickness", Fixed, "m", [0.11, 0.22], 0.16, anthropometry_m[2],
+        parameter!(12, "occupant.thigh_thickness", Fixed, "m", [0.11, 0.22], ANTHROPOMETRY[2], anthropometry_m[2],
             "Thigh thickness (thigh clearance)", "Pheasant (1996), 50th percentile male"),
-        parameter!(13, "occupant.tissue_under_tuberosities", Fixed, "m", [0.015, 0.06], 0.039, anthropometry_m[3],
+        parameter!(13, "occupant.tissue_under_tuberosities", Fixed, "m", [0.015, 0.06], ANTHROPOMETRY[3], anthropometry_m[3],
             "Unloaded soft tissue between the ischial tuberosities and the skin", "PIPER adult comfort model (Liu et al. 2023), 38.8 mm before loading"),
         parameter!(14, "occupant.pelvis.tilt", Fixed, "rad", [-0.2, 0.2], 0.0, pelvis_tilt_rad,
             "Settled backward pelvis rotation (backward positive)", "thesis 5.6.3 (0 and 5 deg)"),
@@ -295,7 +302,7 @@ impl FmuModel for ButtocksPressure {
             tissue_stiffness_factor: 1.0,
             skin_modulus_pa: 0.15e6,
             occupant_mass_kg: 75.0,
-            anthropometry_m: [0.112, 0.36, 0.16, 0.039],
+            anthropometry_m: ANTHROPOMETRY,
             pelvis_tilt_rad: 0.0,
             element_size_m: 0.025,
             cushion_element_size_m: 0.02,

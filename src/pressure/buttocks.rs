@@ -95,16 +95,21 @@ pub struct ButtocksParameters {
     pub thigh_length: f64,
 }
 
+impl ButtocksParameters {
+    /// The 50th-percentile male of the field docs.
+    pub const DEFAULT: Self = Self {
+        tuberosity_spacing: 0.112,
+        hip_breadth: 0.36,
+        thigh_thickness: 0.16,
+        tissue_under_tuberosities: 0.039,
+        top: 0.15,
+        thigh_length: 0.30,
+    };
+}
+
 impl Default for ButtocksParameters {
     fn default() -> Self {
-        Self {
-            tuberosity_spacing: 0.112,
-            hip_breadth: 0.36,
-            thigh_thickness: 0.16,
-            tissue_under_tuberosities: 0.039,
-            top: 0.15,
-            thigh_length: 0.30,
-        }
+        Self::DEFAULT
     }
 }
 
