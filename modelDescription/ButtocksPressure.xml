@@ -116,7 +116,7 @@
     <ScalarVariable name="pelvis.tilt_change" valueReference="101" description="Backward pelvis rotation added to occupant.pelvis.tilt (backward positive)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure.max" valueReference="200" description="Largest nodal contact pressure on the skin" causality="output" variability="continuous">
+    <ScalarVariable name="pressure.max" valueReference="200" description="Largest sensor pressure of the 16 x 16 mat (26.875 mm sensors), the resolution the thesis compared" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
     <ScalarVariable name="pressure.mean" valueReference="201" description="Seat force over contact area" causality="output" variability="continuous">
@@ -148,6 +148,9 @@
     </ScalarVariable>
     <ScalarVariable name="pressure.centre_y" valueReference="210" description="Centre of pressure, fore-aft (y forward) from the ischial tuberosities" causality="output" variability="continuous">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure.peak_nodal" valueReference="211" description="Largest nodal contact pressure on the skin (mesh resolution: grows as the mesh is refined)" causality="output" variability="continuous">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <ScalarVariable name="pressure.map[1,1]" valueReference="1000" description="Pressure-mat sensor row 1 (from the back), column 1 (from the left): 26.875 mm square, 140 mm behind the tuberosities at row 1" causality="output" variability="continuous">
       <Real unit="Pa"/>
@@ -1187,6 +1190,7 @@
       <Unknown index="286"/>
       <Unknown index="287"/>
       <Unknown index="288"/>
+      <Unknown index="289"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="22"/>
@@ -1456,6 +1460,7 @@
       <Unknown index="286"/>
       <Unknown index="287"/>
       <Unknown index="288"/>
+      <Unknown index="289"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

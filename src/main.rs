@@ -445,16 +445,17 @@ fn millimetres(args: &[String], default_mm: f64) -> Result<f64, String> {
 fn mesh_convergence(sizes: &[f64]) -> Result<(), String> {
     use seatcomfort::pressure::seated::{Seat, SeatedCase};
     println!("rigid surface, reference model (TET4)");
-    println!("{:>7} {:>7} {:>8} {:>11} {:>12} {:>10} {:>11} {:>8}", "size mm", "nodes", "elements", "max p kPa", "mean p kPa", "area cm2", "vM IT kPa", "time s");
+    println!("{:>7} {:>7} {:>8} {:>11} {:>11} {:>12} {:>10} {:>11} {:>8}", "size mm", "nodes", "elements", "max p kPa", "nodal kPa", "mean p kPa", "area cm2", "vM IT kPa", "time s");
     for &size in sizes {
         let start = Instant::now();
         match SeatedCase::reference(Seat::RigidPlane, size, ElementKind::Tet4).solve() {
             Ok(r) => println!(
-                "{:>7.0} {:>7} {:>8} {:>11.1} {:>12.2} {:>10.0} {:>11.1} {:>8.1}",
+                "{:>7.0} {:>7} {:>8} {:>11.1} {:>11.1} {:>12.2} {:>10.0} {:>11.1} {:>8.1}",
                 size * 1e3,
                 r.nodes,
                 r.elements,
                 r.max_pressure / 1e3,
+                r.peak_nodal_pressure / 1e3,
                 r.mean_pressure / 1e3,
                 r.contact_area * 1e4,
                 r.peak_von_mises_under_tuberosities / 1e3,
@@ -483,13 +484,12 @@ fn chapter5(size: f64, kind: ElementKind, out: &Path) -> Result<(), String> {
         };
         let reference = rigid.get_or_insert_with(|| result.clone());
         println!(
-            "\n{} ({} nodes, {} elements, {:.1} s; seat force {:.1} N, mat max {:.1} kPa)",
+            "\n{} ({} nodes, {} elements, {:.1} s; seat force {:.1} N)",
             c.label,
             result.nodes,
             result.elements,
             start.elapsed().as_secs_f64(),
-            result.contact_force.z,
-            fields.sensors.max_pressure() / 1e3
+            result.contact_force.z
         );
         println!("{:<32} {:>10} {:>10}  unit", "metric", "model", "thesis");
         for row in compare(c.label, &result, reference) {

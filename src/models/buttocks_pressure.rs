@@ -170,7 +170,8 @@ fn fixed_variables() -> Vec<Variable<ButtocksPressure>> {
             source: "",
             depends_on: None,
         },
-        output!(200, "pressure.max", "Pa", |m| m.outputs.max_pressure, depends None, "Largest nodal contact pressure on the skin"),
+        output!(200, "pressure.max", "Pa", |m| m.outputs.max_pressure, depends None,
+            "Largest sensor pressure of the 16 x 16 mat (26.875 mm sensors), the resolution the thesis compared"),
         output!(201, "pressure.mean", "Pa", |m| m.outputs.mean_pressure, depends None, "Seat force over contact area"),
         output!(202, "contact.area", "m2", |m| m.outputs.contact_area, depends None, "Skin area in contact with the seat"),
         output!(203, "pressure.spd", "1", |m| m.outputs.spd_percent / 100.0, depends None,
@@ -185,6 +186,8 @@ fn fixed_variables() -> Vec<Variable<ButtocksPressure>> {
         output!(209, "pressure.centre_x", "m", |m| m.outputs.centre_of_pressure[0], depends None, "Centre of pressure, lateral (x, left negative)"),
         output!(210, "pressure.centre_y", "m", |m| m.outputs.centre_of_pressure[1], depends None,
             "Centre of pressure, fore-aft (y forward) from the ischial tuberosities"),
+        output!(211, "pressure.peak_nodal", "Pa", |m| m.outputs.peak_nodal_pressure, depends None,
+            "Largest nodal contact pressure on the skin (mesh resolution: grows as the mesh is refined)"),
     ]
 }
 

@@ -195,7 +195,20 @@ pub struct SeatedFields {
 /// Seat-pressure results at full load.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SeatedResult {
+    /// Largest sensor reading of the thesis's pressure mat (Pa). The thesis
+    /// read its model at the mat's resolution (§5.3.1: cushion elements of
+    /// the sensor size, finer cushions resampled to it), so this is the value
+    /// compared with its 57 kPa; it converges under mesh refinement.
     pub max_pressure: f64,
+    /// Centre of that sensor `(x, y)` (m).
+    pub max_pressure_at: [f64; 2],
+    /// Largest nodal contact pressure (Pa), at the mesh's resolution. It
+    /// keeps growing as the mesh is refined (`seatcomfort mesh-convergence`):
+    /// the tissue under a tuberosity's narrow apex is loaded ever more
+    /// locally.
+    pub peak_nodal_pressure: f64,
+    /// Where it acts (reference position, m).
+    pub peak_nodal_pressure_at: Vector3<f64>,
     /// Contact force over contact area (Pa).
     pub mean_pressure: f64,
     pub contact_area: f64,
@@ -203,8 +216,6 @@ pub struct SeatedResult {
     pub contact_force: Vector3<f64>,
     /// Centre of pressure on the seat, deformed `(x, y)` (m).
     pub centre_of_pressure: [f64; 2],
-    /// Where the largest pressure acts (reference position, m).
-    pub max_pressure_at: Vector3<f64>,
     /// Largest element von Mises stress of the soft tissue within 40 mm
     /// (horizontally) of a tuberosity and below its lowest point (Pa).
     pub peak_von_mises_under_tuberosities: f64,
@@ -450,12 +461,14 @@ impl SeatedCase {
             min_shear_ap,
             spd_percent: sensors.spd_percent(),
             peak_von_mises_near_coccyx: self.von_mises_near_coccyx(model, u),
-            max_pressure: peak.pressure,
+            max_pressure: sensors.max_pressure(),
+            max_pressure_at: sensors.max_pressure_at(),
+            peak_nodal_pressure: peak.pressure,
+            peak_nodal_pressure_at: model.mesh.nodes[peak.node],
             mean_pressure: if area > 0.0 { force.z / area } else { 0.0 },
             contact_area: area,
             contact_force: force,
             centre_of_pressure: centre_of_pressure(&model.mesh.nodes, u, states),
-            max_pressure_at: model.mesh.nodes[peak.node],
             peak_von_mises_under_tuberosities: self.von_mises_under_tuberosities(model, u),
             pelvis_settlement: u[model.rigid_dof(0, 2)],
             nodes: model.mesh.nodes.len(),
@@ -580,7 +593,7 @@ impl Settled {
     /// The seat-pressure results at the current state.
     pub fn result(&self) -> SeatedResult {
         let states = self.states();
-        let sensors = SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &states);
+        let sensors = self.mat(&states);
         let mut result = self.case.evaluate(&self.model, &self.u, &states, &sensors);
         result.load_steps = self.steps.len();
         result.iterations = self.steps.iter().map(|s| s.iterations).sum();
@@ -590,13 +603,19 @@ impl Settled {
 
     /// The pressure-mat reading at the current state.
     pub fn sensors(&self) -> SensorMap {
-        SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &self.states())
+        self.mat(&self.states())
+    }
+
+    fn mat(&self, states: &[NodeContact]) -> SensorMap {
+        let mesh = &self.model.mesh;
+        let skin = mesh.surface_triangles(&seat_side_skin(mesh));
+        SensorMap::thesis_mat(&mesh.nodes, &skin, &self.u, states)
     }
 
     pub fn into_fields(self) -> SeatedFields {
         let contact = self.states();
         SeatedFields {
-            sensors: SensorMap::thesis_mat(&self.model.mesh.nodes, &self.u, &contact),
+            sensors: self.mat(&contact),
             model: self.model,
             u: self.u,
             contact,

@@ -54,9 +54,9 @@ def test_simulate_fmu_follows_the_seat_acceleration_on_a_rigid_surface(fmu):
 
 
 def test_soft_cushion_against_rigid_surface_as_thesis_figure_5_7(fmu, thesis):
-    """Thesis 5.6.1: the soft cushion lowers the maximum pressure (to 39 %
-    of rigid in the thesis; the 25-60 % target is not met by our occupant,
-    65.6 %, whose 39 mm of tissue under the tuberosities is thicker than the
+    """Thesis 5.6.1: the soft cushion lowers the maximum (sensor) pressure
+    (to 39 % of rigid in the thesis; the 25-60 % target is not met by our
+    occupant, 80.8 %, whose 39 mm of tissue under the tuberosities is thicker than the
     thesis's elderly specimen's), the mean pressure to 65-95 % (80 %), and
     raises the contact area to 110-140 % (123 %)."""
     ratios = thesis["buttocks_fe_ch5"]["results"]["parameter_study_ratios_pct_vs_rigid_reference"]["RM-SS soft cushion"]

@@ -78,6 +78,7 @@ pub fn compare(label: &str, result: &SeatedResult, rigid: &SeatedResult) -> Vec<
     let ratio = |a: f64, b: f64| 100.0 * a / b;
     let rows = [
         ("max pressure", "kPa", result.max_pressure / 1e3),
+        ("max nodal pressure", "kPa", result.peak_nodal_pressure / 1e3),
         (
             "max pressure / rigid",
             "%",

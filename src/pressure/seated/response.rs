@@ -25,7 +25,10 @@ use crate::pressure::solver::SolveError;
 /// Outputs of the pressure model at one input.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PressureOutputs {
+    /// Largest sensor reading of the mat (Pa), see [`SeatedResult::max_pressure`].
     pub max_pressure: f64,
+    /// Largest nodal pressure (Pa), see [`SeatedResult::peak_nodal_pressure`].
+    pub peak_nodal_pressure: f64,
     pub mean_pressure: f64,
     pub contact_area: f64,
     pub spd_percent: f64,
@@ -43,13 +46,14 @@ pub struct PressureOutputs {
 }
 
 /// Scalar outputs before the map in [`PressureOutputs::to_vec`].
-const SCALARS: usize = 11;
+const SCALARS: usize = 12;
 
 impl PressureOutputs {
     pub fn of(settled: &Settled) -> Self {
         let r: SeatedResult = settled.result();
         Self {
             max_pressure: r.max_pressure,
+            peak_nodal_pressure: r.peak_nodal_pressure,
             mean_pressure: r.mean_pressure,
             contact_area: r.contact_area,
             spd_percent: r.spd_percent,
@@ -81,6 +85,7 @@ impl PressureOutputs {
             self.seat_force,
             self.centre_of_pressure[0],
             self.centre_of_pressure[1],
+            self.peak_nodal_pressure,
         ];
         v.extend_from_slice(&self.map);
         v
@@ -98,6 +103,7 @@ impl PressureOutputs {
             von_mises_near_coccyx: v[7],
             seat_force: v[8],
             centre_of_pressure: [v[9], v[10]],
+            peak_nodal_pressure: v[11],
             map: v[SCALARS..].to_vec(),
         }
     }

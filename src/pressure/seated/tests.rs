@@ -11,7 +11,7 @@ fn case(seat: Seat, element_size: f64) -> SeatedCase {
 
 fn report(label: &str, r: &SeatedResult) {
     eprintln!(
-        "{label}: {} nodes, {} elements, {} steps, {} iterations, {} augmentations; max p {:.1} kPa at ({:.0}, {:.0}, {:.0}) mm, \
+        "{label}: {} nodes, {} elements, {} steps, {} iterations, {} augmentations; max p {:.1} kPa (mat), nodal {:.1} kPa at ({:.0}, {:.0}, {:.0}) mm, \
          mean p {:.1} kPa, area {:.0} cm², force {:.1} N, von Mises under IT {:.1} kPa, pelvis {:.1} mm",
         r.nodes,
         r.elements,
@@ -19,9 +19,10 @@ fn report(label: &str, r: &SeatedResult) {
         r.iterations,
         r.augmentations,
         r.max_pressure / 1e3,
-        r.max_pressure_at.x * 1e3,
-        r.max_pressure_at.y * 1e3,
-        r.max_pressure_at.z * 1e3,
+        r.peak_nodal_pressure / 1e3,
+        r.peak_nodal_pressure_at.x * 1e3,
+        r.peak_nodal_pressure_at.y * 1e3,
+        r.peak_nodal_pressure_at.z * 1e3,
         r.mean_pressure / 1e3,
         r.contact_area * 1e4,
         r.contact_force.z,
@@ -73,10 +74,20 @@ fn solve_and_check(label: &str, c: &SeatedCase) -> SeatedResult {
     r
 }
 
-/// Whether a point lies within 1.5 elements of a tuberosity (horizontally).
-fn under_tuberosity(c: &SeatedCase, p: &Vector3<f64>) -> bool {
+/// Whether the point `(x, y)` lies within `radius` of a tuberosity
+/// (horizontally).
+fn under_tuberosity(c: &SeatedCase, [x, y]: [f64; 2], radius: f64) -> bool {
     let x_it = c.geometry.parameters.tuberosity_spacing / 2.0;
-    (p.x.abs() - x_it).hypot(p.y) <= c.element_size * 1.5
+    (x.abs() - x_it).hypot(y) <= radius
+}
+
+/// The largest nodal pressure lies within 1.5 elements of a tuberosity, the
+/// largest sensor reading on the sensor under it or a neighbour.
+fn assert_peaks_under_tuberosities(c: &SeatedCase, r: &SeatedResult) {
+    let node = r.peak_nodal_pressure_at;
+    assert!(under_tuberosity(c, [node.x, node.y], 1.5 * c.element_size), "nodal max at {node}");
+    let sensor = r.max_pressure_at;
+    assert!(under_tuberosity(c, sensor, sensors::SENSOR_PITCH), "mat max at {sensor:?}");
 }
 
 /// The reference model on the rigid plane at 25 mm, solved once for all
@@ -86,18 +97,15 @@ fn rigid_reference() -> &'static SeatedResult {
     RIGID.get_or_init(|| solve_and_check("rigid plane 25 mm", &case(Seat::RigidPlane, 0.025)))
 }
 
-/// Thesis §5.4, §5.6.3: on a rigid surface the maximum pressure lies under
-/// the ischial tuberosities and is 36–86 kPa (thesis 57 kPa; the
+/// Thesis §5.4, §5.6.3: on a rigid surface the maximum pressure (at the
+/// mat's resolution, as the thesis read it) lies under the ischial
+/// tuberosities and is 36–86 kPa (thesis 57 kPa; the
 /// literature range of §5.7); the maximum AP interface shear is 10–30 kPa
 /// (thesis 19.5 kPa).
 #[test]
 fn buttocks_on_rigid_plane() {
     let r = rigid_reference();
-    assert!(
-        under_tuberosity(&case(Seat::RigidPlane, 0.025), &r.max_pressure_at),
-        "max at {}",
-        r.max_pressure_at
-    );
+    assert_peaks_under_tuberosities(&case(Seat::RigidPlane, 0.025), r);
     assert!((36e3..86e3).contains(&r.max_pressure), "{}", r.max_pressure);
     assert!(
         (10e3..30e3).contains(&r.peak_shear_ap()),
@@ -135,8 +143,8 @@ fn rigid_plane_with_tissue(factor: f64) -> SeatedResult {
 }
 
 /// Thesis Fig. 5.7 (reference model, soft vs rigid seat): on the soft
-/// cushion the maximum pressure drops (to 39 % in the thesis; the 25–60 %
-/// target is not met here: 65.6 %), the mean pressure to 65–95 % (80 %),
+/// cushion the maximum (sensor) pressure drops (to 39 % in the thesis; the
+/// 25–60 % target is not met here: 80.8 %), the mean pressure to 65–95 % (80 %),
 /// the contact area grows to 110–140 % (123 %) and the maximum shear
 /// drops (19.5 → 6.3 kPa). The seat force read on
 /// the deformable master is within 0.5 % of the weight (it reads 0.17 %
@@ -166,9 +174,5 @@ fn soft_cushion_lowers_peak_pressure_and_spreads_contact() {
 fn buttocks_on_rigid_plane_10_mm() {
     let c = case(Seat::RigidPlane, 0.01);
     let r = solve_and_check("rigid plane 10 mm", &c);
-    assert!(
-        under_tuberosity(&c, &r.max_pressure_at),
-        "max at {}",
-        r.max_pressure_at
-    );
+    assert_peaks_under_tuberosities(&c, &r);
 }
