@@ -32,7 +32,10 @@ impl SensorMap {
     /// The thesis mat with these readings (Pa, `pressure[row * 16 + column]`),
     /// e.g. the `pressure.map` outputs of the ButtocksPressure FMU.
     pub fn thesis_readings(pressure: Vec<f64>) -> Self {
-        Self { origin: Self::THESIS_ORIGIN, pressure }
+        Self {
+            origin: Self::THESIS_ORIGIN,
+            pressure,
+        }
     }
 
     /// The mat read from the deformed skin: each sensor averages the contact
@@ -50,10 +53,15 @@ impl SensorMap {
         contact: &[NodeContact],
     ) -> Self {
         let mut pressure_at = vec![0.0; x0.len()];
-        contact.iter().for_each(|c| pressure_at[c.node] = c.pressure.max(0.0));
+        contact
+            .iter()
+            .for_each(|c| pressure_at[c.node] = c.pressure.max(0.0));
         let origin = Self::THESIS_ORIGIN;
         let mut force = vec![0.0; SENSORS * SENSORS];
-        for t in triangles.iter().filter(|t| t.iter().any(|&n| pressure_at[n] > 0.0)) {
+        for t in triangles
+            .iter()
+            .filter(|t| t.iter().any(|&n| pressure_at[n] > 0.0))
+        {
             let corner = |k: usize| {
                 let x = x0[t[k]] + Vector3::from_column_slice(&u[3 * t[k]..3 * t[k] + 3]);
                 [x.x, x.y, pressure_at[t[k]]]
@@ -177,10 +185,16 @@ fn sensor_index(origin: [f64; 2], x: f64, y: f64) -> Option<usize> {
 /// covers: the triangle clipped to the sensor's square.
 fn split_over_sensors(origin: [f64; 2], triangle: &[[f64; 3]; 3]) -> Vec<(usize, f64)> {
     let range = |axis: usize| {
-        let (lo, hi) = triangle.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
-            (lo.min(c[axis]), hi.max(c[axis]))
-        });
-        let cell = |v: f64| ((v - origin[axis]) / SENSOR_PITCH).floor().clamp(0.0, SENSORS as f64) as usize;
+        let (lo, hi) = triangle
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
+                (lo.min(c[axis]), hi.max(c[axis]))
+            });
+        let cell = |v: f64| {
+            ((v - origin[axis]) / SENSOR_PITCH)
+                .floor()
+                .clamp(0.0, SENSORS as f64) as usize
+        };
         cell(lo)..(cell(hi) + 1).min(SENSORS)
     };
     let mut parts = Vec::new();
@@ -189,7 +203,12 @@ fn split_over_sensors(origin: [f64; 2], triangle: &[[f64; 3]; 3]) -> Vec<(usize,
             let x = origin[0] + column as f64 * SENSOR_PITCH;
             let y = origin[1] + row as f64 * SENSOR_PITCH;
             let mut polygon = triangle.to_vec();
-            for (axis, bound, below) in [(0, x, false), (0, x + SENSOR_PITCH, true), (1, y, false), (1, y + SENSOR_PITCH, true)] {
+            for (axis, bound, below) in [
+                (0, x, false),
+                (0, x + SENSOR_PITCH, true),
+                (1, y, false),
+                (1, y + SENSOR_PITCH, true),
+            ] {
                 polygon = clip(&polygon, axis, bound, below);
             }
             let part = pressure_integral(&polygon);
@@ -285,7 +304,13 @@ mod tests {
             let (x_start, y_start) = (ox + 5.5 * SENSOR_PITCH, oy + 4.25 * SENSOR_PITCH);
             let n = CELLS + 1;
             let x0 = (0..n * n)
-                .map(|k| Vector3::new(x_start + (k % n) as f64 * CELL, y_start + (k / n) as f64 * CELL, 0.0))
+                .map(|k| {
+                    Vector3::new(
+                        x_start + (k % n) as f64 * CELL,
+                        y_start + (k / n) as f64 * CELL,
+                        0.0,
+                    )
+                })
                 .collect();
             let triangles = (0..CELLS * CELLS)
                 .flat_map(|c| {
@@ -300,9 +325,14 @@ mod tests {
             let mut area = vec![0.0; self.x0.len()];
             for t in &self.triangles {
                 let x = t.map(|n| self.x0[n]);
-                t.iter().for_each(|&n| area[n] += (x[1] - x[0]).cross(&(x[2] - x[0])).norm() / 6.0);
+                t.iter()
+                    .for_each(|&n| area[n] += (x[1] - x[0]).cross(&(x[2] - x[0])).norm() / 6.0);
             }
-            self.x0.iter().enumerate().map(|(n, x)| loaded(n, pressure(x), area[n])).collect()
+            self.x0
+                .iter()
+                .enumerate()
+                .map(|(n, x)| loaded(n, pressure(x), area[n]))
+                .collect()
         }
 
         fn read(&self, u: &[f64], contact: &[NodeContact]) -> SensorMap {
@@ -335,10 +365,17 @@ mod tests {
     fn mat_reads_a_linear_pressure_at_the_sensor_centre() {
         let patch = Patch::new();
         let field = |x: f64, y: f64| 2e4 + 1e5 * x - 3e4 * y;
-        let map = patch.read(&vec![0.0; 3 * patch.x0.len()], &patch.contact(|x| field(x.x, x.y)));
+        let map = patch.read(
+            &vec![0.0; 3 * patch.x0.len()],
+            &patch.contact(|x| field(x.x, x.y)),
+        );
         let [x, y] = map.centre(6, 7);
         let read = map.pressure[6 * SENSORS + 7];
-        assert!((read - field(x, y)).abs() < 1e-9 * read, "{read} vs {}", field(x, y));
+        assert!(
+            (read - field(x, y)).abs() < 1e-9 * read,
+            "{read} vs {}",
+            field(x, y)
+        );
     }
 
     /// Stretching the loaded skin 1.5 times along `x` spreads the same nodal
@@ -349,7 +386,11 @@ mod tests {
         let p = 1e4;
         let contact = patch.contact(|_| p);
         let x_left = patch.x0[0].x;
-        let u: Vec<f64> = patch.x0.iter().flat_map(|x| [0.5 * (x.x - x_left), 0.0, 0.0]).collect();
+        let u: Vec<f64> = patch
+            .x0
+            .iter()
+            .flat_map(|x| [0.5 * (x.x - x_left), 0.0, 0.0])
+            .collect();
         let map = patch.read(&u, &contact);
         let nodal: f64 = contact.iter().map(|c| c.pressure * c.area).sum();
         assert!((total_force(&map) - nodal).abs() < 1e-9 * nodal);
