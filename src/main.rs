@@ -40,9 +40,10 @@ const USAGE: &str = "usage: seatcomfort <command>
   pressure-response [--size MM]
                               the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
                               direct solves halfway between the samples, at MM mm (default 25)
-  mesh-convergence [--sizes MM,MM,...]
-                              the reference model on the rigid surface at each element size (default 35,30,25,20,15,12,10):
-                              peak and mean pressure, contact area, von Mises under the tuberosities, solve time
+  mesh-convergence [--sizes MM,MM,...] [--tet10]
+                              the reference model on the rigid surface at each element size (default 35,30,25,20,15,12,10),
+                              TET4 (or TET10): sensor and nodal peak and mean pressure, contact area, von Mises under the
+                              tuberosities, solve time
   pressure-sensitivity [--size MM] [--set NAME=VALUE ...]
                               export, then thesis Table 6.3 (cushion width, depth, thickness, stiffness, friction) through
                               ButtocksPressure.fmu at MM mm (default 25), next to the thesis; --set gives every variant
@@ -442,13 +443,22 @@ fn millimetres(args: &[String], default_mm: f64) -> Result<f64, String> {
 /// (all compare with the first, the rigid reference, which must converge).
 /// The reference model on the rigid surface at each element size (m):
 /// the peak pressure's mesh convergence.
-fn mesh_convergence(sizes: &[f64]) -> Result<(), String> {
+/// TET10 with `--tet10`, TET4 otherwise.
+fn element_kind(args: &[String]) -> ElementKind {
+    if args.iter().any(|a| a == "--tet10") {
+        ElementKind::Tet10
+    } else {
+        ElementKind::Tet4
+    }
+}
+
+fn mesh_convergence(sizes: &[f64], kind: ElementKind) -> Result<(), String> {
     use seatcomfort::pressure::seated::{Seat, SeatedCase};
-    println!("rigid surface, reference model (TET4)");
+    println!("rigid surface, reference model ({kind:?})");
     println!("{:>7} {:>7} {:>8} {:>11} {:>11} {:>12} {:>10} {:>11} {:>8}", "size mm", "nodes", "elements", "max p kPa", "nodal kPa", "mean p kPa", "area cm2", "vM IT kPa", "time s");
     for &size in sizes {
         let start = Instant::now();
-        match SeatedCase::reference(Seat::RigidPlane, size, ElementKind::Tet4).solve() {
+        match SeatedCase::reference(Seat::RigidPlane, size, kind).solve() {
             Ok(r) => println!(
                 "{:>7.0} {:>7} {:>8} {:>11.1} {:>11.1} {:>12.2} {:>10.0} {:>11.1} {:>8.1}",
                 size * 1e3,
@@ -611,19 +621,16 @@ fn main() -> ExitCode {
         Some("mesh-convergence") => {
             let sizes = option(&args, "--sizes").unwrap_or("35,30,25,20,15,12,10");
             match sizes.split(',').map(str::parse::<f64>).collect::<Result<Vec<_>, _>>() {
-                Ok(mm) if mm.iter().all(|&m| m > 0.0) => mesh_convergence(&mm.iter().map(|m| m * 1e-3).collect::<Vec<_>>()),
+                Ok(mm) if mm.iter().all(|&m| m > 0.0) => {
+                    mesh_convergence(&mm.iter().map(|m| m * 1e-3).collect::<Vec<_>>(), element_kind(&args))
+                }
                 _ => Err(format!("--sizes takes positive element sizes in mm, comma-separated\n{USAGE}")),
             }
         }
         Some("chapter5") => millimetres(&args, 25.0).and_then(|size| {
-            let kind = if args.iter().any(|a| a == "--tet10") {
-                ElementKind::Tet10
-            } else {
-                ElementKind::Tet4
-            };
             chapter5(
                 size,
-                kind,
+                element_kind(&args),
                 &option(&args, "--out")
                     .map_or_else(|| repository().join("chapter5"), PathBuf::from),
             )
