@@ -29,6 +29,8 @@ impl SampledCurve {
         SampledCurve { dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
     }
 
+    /// Inlined into the contact loop of the equations of motion, like `ContactLaw::pressure`.
+    #[inline]
     pub fn value(&self, x: f64) -> f64 {
         let u = (x / self.dx).max(0.0);
         let i = (u as usize).min(self.y.len() - 2);
@@ -124,6 +126,7 @@ impl ContactLaw {
     /// of the current contact: on the loading curve while it goes deeper,
     /// otherwise on the unloading curve scaled through the turning point
     /// (MADYMO's hysteresis model for seat foam, thesis §2.3.1).
+    #[inline]
     pub fn pressure(&self, d: f64, d_max: f64) -> f64 {
         if d <= 0.0 {
             return 0.0;

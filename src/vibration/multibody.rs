@@ -130,8 +130,16 @@ pub struct Loads {
     /// Per contact point: penetration, position along the surface, normal force
     /// and the friction spring's unclipped force.
     pub contact: Vec<[f64; 4]>,
-    /// Scratch space of the evaluation, kept to save allocations.
+    /// Kinematics of the state last evaluated, kept to save allocations and
+    /// for outputs of that state.
     kinematics: Kinematics,
+}
+
+impl Loads {
+    /// Poses and velocities at the state these loads were found for.
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
 }
 
 /// Friction of skin and clothing on the cover before it slides: a tangential
@@ -164,6 +172,7 @@ pub struct Kinematics {
 }
 
 impl Kinematics {
+    #[inline]
     fn point(&self, b: usize, local: Vec2) -> Vec2 {
         self.pose[b].position + self.rotation[b].apply(local)
     }
@@ -252,16 +261,19 @@ impl System {
     }
 
     /// Pose, rotation, velocity and rate of body `b` (the floor for `None`).
+    #[inline]
     fn frame(k: &Kinematics, b: Option<usize>) -> (Pose, Rotation, Vec2, f64) {
         b.map_or((Pose::ORIGIN, Rotation::IDENTITY, Vec2::zeros(), 0.0), |i| (k.pose[i], k.rotation[i], k.velocity[i], k.rate[i]))
     }
 
     /// Material velocity of the point at frame position `p` on body `b`.
+    #[inline]
     fn point_velocity(k: &Kinematics, b: Option<usize>, p: Vec2) -> Vec2 {
         let (pose, _, v, w) = Self::frame(k, b);
         v + cross_y(w, p - pose.position)
     }
 
+    #[inline]
     fn apply(loads: &mut Loads, b: Option<usize>, k: &Kinematics, at: Vec2, f: Vec2) {
         if let Some(i) = b {
             loads.force[i] += f;
@@ -295,6 +307,7 @@ impl System {
     }
 
     /// Penetration `d`, position along the surface `s`, point and surface axes.
+    #[inline]
     fn contact_geometry(&self, k: &Kinematics, c: &ContactPoint) -> (f64, f64, Vec2, Vec2, Vec2) {
         let [origin, t, n] = k.surface[c.surface];
         let p = k.point(c.body, c.point);
@@ -441,12 +454,7 @@ impl System {
     }
 
     /// Absolute acceleration (floor axes) of the body-local point `local` of body
-    /// `b`, given the state and its derivative.
-    pub fn point_acceleration(&self, y: &[f64], dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
-        self.point_acceleration_in(&self.kinematics(y), y[2 * self.n_dof() + 1], dy, input, b, local)
-    }
-
-    /// `point_acceleration` from kinematics already found and the floor's pitch rate.
+    /// `b`, from the kinematics and derivative of a state and the floor's pitch rate.
     pub fn point_acceleration_in(&self, k: &Kinematics, pitch_rate: f64, dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
         let nv = self.n_dof();
         let rho = k.rotation[b].apply(local);
@@ -491,11 +499,12 @@ impl System {
     /// bodies attached to it: fixed bodies and bushings to the floor.
     pub fn floor_reaction(&self, y: &[f64], dy: &[f64], input: &FloorInput, loads: &Loads) -> (Vec2, f64) {
         let k = self.kinematics(y);
-        let gravity = rotate(-y[2 * self.n_dof()], Vec2::new(0.0, -self.gravity_m_per_s2));
+        let (pitch, pitch_rate) = (y[2 * self.n_dof()], y[2 * self.n_dof() + 1]);
+        let gravity = rotate(-pitch, Vec2::new(0.0, -self.gravity_m_per_s2));
         let mut force = Vec2::zeros();
         let mut moment = 0.0;
         for (b, body) in self.bodies.iter().enumerate().filter(|(_, b)| b.fixed) {
-            let acc = self.point_acceleration(y, dy, input, b, Vec2::zeros());
+            let acc = self.point_acceleration_in(&k, pitch_rate, dy, input, b, Vec2::zeros());
             let f = body.mass_kg * (acc - gravity) - loads.force[b];
             force += f;
             moment += moment_y(k.pose[b].position, f) + body.inertia_kg_m2 * input.pitch_acc - loads.moment[b];
@@ -660,7 +669,9 @@ impl Integrator {
     pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory) {
         let [k1, k2, k3, k4] = &mut self.k;
         system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
-        self.start.clone_from(&self.loads.kinematics);
+        // Keep the first stage's kinematics; the buffers swapped into the loads
+        // are scratch that the next evaluation overwrites (no copy, no allocation).
+        std::mem::swap(&mut self.start, &mut self.loads.kinematics);
         system.remember(&self.loads, memory);
         let hysteresis = mode(settling, memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {

@@ -1,9 +1,14 @@
 //! Sagittal-plane kinematics: x forward, z up, angles about +y (right-handed,
 //! so a positive angle tips a body's z axis forward: flexion, nose down).
+//!
+//! The helpers are `#[inline]`: the equations of motion call them in their
+//! innermost loops from another module, across which the compiler would not
+//! inline them on its own.
 
 pub type Vec2 = nalgebra::Vector2<f64>;
 
 /// Local (x, z) of a body at `angle` to the axes of the frame it lives in.
+#[inline]
 pub fn rotate(angle: f64, v: Vec2) -> Vec2 {
     Rotation::new(angle).apply(v)
 }
@@ -19,31 +24,37 @@ pub struct Rotation {
 impl Rotation {
     pub const IDENTITY: Rotation = Rotation { c: 1.0, s: 0.0 };
 
+    #[inline]
     pub fn new(angle: f64) -> Rotation {
         let (s, c) = angle.sin_cos();
         Rotation { c, s }
     }
 
+    #[inline]
     pub fn apply(&self, v: Vec2) -> Vec2 {
         Vec2::new(self.c * v.x + self.s * v.y, -self.s * v.x + self.c * v.y)
     }
 
+    #[inline]
     pub fn inverse_apply(&self, v: Vec2) -> Vec2 {
         Vec2::new(self.c * v.x - self.s * v.y, self.s * v.x + self.c * v.y)
     }
 
     /// This rotation followed by `other` about the same axis.
+    #[inline]
     pub fn then(&self, other: Rotation) -> Rotation {
         Rotation { c: self.c * other.c - self.s * other.s, s: self.s * other.c + self.c * other.s }
     }
 }
 
 /// `ω ŷ × r`: velocity of a point at `r` on a body turning at `omega`.
+#[inline]
 pub fn cross_y(omega: f64, r: Vec2) -> Vec2 {
     Vec2::new(omega * r.y, -omega * r.x)
 }
 
 /// y component of `r × f`: the pitch moment of `f` acting at arm `r`.
+#[inline]
 pub fn moment_y(r: Vec2, f: Vec2) -> f64 {
     r.y * f.x - r.x * f.y
 }
@@ -59,11 +70,13 @@ impl Pose {
     pub const ORIGIN: Pose = Pose { position: Vec2::new(0.0, 0.0), angle: 0.0 };
 
     /// The frame-axes position of a body-local point.
+    #[inline]
     pub fn point(&self, local: Vec2) -> Vec2 {
         self.position + rotate(self.angle, local)
     }
 
     /// The body-local coordinates of a frame-axes point.
+    #[inline]
     pub fn local(&self, point: Vec2) -> Vec2 {
         rotate(-self.angle, point - self.position)
     }

@@ -124,7 +124,8 @@ impl SeatedVibration {
 
     /// Absolute acceleration, floor axes, of a body-local site.
     pub fn acceleration(&self, body: usize, site: Vec2) -> Vec2 {
-        self.occupant.system.point_acceleration(&self.y, &self.dy, &self.input, body, site)
+        let s = &self.occupant.system;
+        s.point_acceleration_in(self.loads.kinematics(), self.y[2 * s.n_dof() + 1], &self.dy, &self.input, body, site)
     }
 
     /// Vertical displacement of the pelvis from its settled position and its velocity, relative to the floor.
@@ -154,7 +155,7 @@ impl SeatedVibration {
     pub fn seat_surface_acceleration_z(&self) -> f64 {
         let s = &self.occupant.system;
         let pitch_rate = self.y[2 * s.n_dof() + 1];
-        s.interface_acceleration_z(&s.kinematics(&self.y), pitch_rate, &self.dy, &self.input, self.occupant.ischial_tuberosity, &self.memory.d_max)
+        s.interface_acceleration_z(self.loads.kinematics(), pitch_rate, &self.dy, &self.input, self.occupant.ischial_tuberosity, &self.memory.d_max)
     }
 
     /// Loads `[F_x, F_z, M_y]` at each spinal level, bottom up (thesis Figure 4.7:
