@@ -128,6 +128,14 @@ impl ContactLaw {
     /// (MADYMO's hysteresis model for seat foam, thesis §2.3.1).
     #[inline]
     pub fn pressure(&self, d: f64, d_max: f64) -> f64 {
+        self.pressure_at(d, d_max, &mut TurningPoint::default())
+    }
+
+    /// `pressure`, with the curves' values at the turning point kept in
+    /// `turning`: they change only when `d_max` does, so that while a contact
+    /// unloads each evaluation looks up one curve value instead of three.
+    #[inline]
+    pub fn pressure_at(&self, d: f64, d_max: f64, turning: &mut TurningPoint) -> f64 {
         if d <= 0.0 {
             return 0.0;
         }
@@ -135,7 +143,25 @@ impl ContactLaw {
         if d >= d_max {
             return loading.value(d);
         }
-        loading.value(d_max) * unloading.value(d) / unloading.value(d_max)
+        if turning.d_max != d_max {
+            *turning = TurningPoint { d_max, loading: loading.value(d_max), unloading: unloading.value(d_max) };
+        }
+        turning.loading * unloading.value(d) / turning.unloading
+    }
+}
+
+/// Loading and unloading pressure of a `ContactLaw` at the deepest
+/// penetration `d_max` they were found for (none yet: `d_max` is NaN).
+#[derive(Clone, Copy, Debug)]
+pub struct TurningPoint {
+    d_max: f64,
+    loading: f64,
+    unloading: f64,
+}
+
+impl Default for TurningPoint {
+    fn default() -> TurningPoint {
+        TurningPoint { d_max: f64::NAN, loading: 0.0, unloading: 0.0 }
     }
 }
 
@@ -190,6 +216,15 @@ mod tests {
         assert!(unloading < l.loading.value(0.01), "{unloading}");
         assert!((l.pressure(0.015 - 1e-12, 0.015) - 2000.0).abs() < 1e-6);
         assert_eq!(l.pressure(-0.001, 0.015), 0.0);
+    }
+
+    #[test]
+    fn kept_turning_points_give_the_same_pressures() {
+        let l = law();
+        let mut turning = TurningPoint::default();
+        for (d, d_max) in [(0.01, 0.015), (0.012, 0.015), (0.016, 0.016), (0.005, 0.016), (0.0, 0.016), (0.011, 0.012)] {
+            assert_eq!(l.pressure_at(d, d_max, &mut turning), l.pressure(d, d_max), "{d} {d_max}");
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! State `y = [q, v, φ, φ̇]`: `(x, z, θ)` and their rates for every free body,
 //! then the floor pitch angle and rate.
 
-use super::contact::ContactLaw;
+use super::contact::{ContactLaw, TurningPoint};
 use super::planar::{cross_y, moment_y, rotate, Pose, Rotation, Vec2};
 
 #[derive(Clone, Debug)]
@@ -130,6 +130,11 @@ pub struct Loads {
     /// Per contact point: penetration, position along the surface, normal force
     /// and the friction spring's unclipped force.
     pub contact: Vec<[f64; 4]>,
+    /// Per contact point and zone of its surface (from `System::first_zone_slot`):
+    /// the contact law's turning point, kept between evaluations (it moves only
+    /// with the contact memory). One flat list, as loads are cloned at every
+    /// communication step.
+    turning: Vec<TurningPoint>,
     /// Kinematics of the state last evaluated, kept to save allocations and
     /// for outputs of that state.
     kinematics: Kinematics,
@@ -158,6 +163,8 @@ pub struct System {
     /// Free bodies' offset in `q`; `None` for fixed bodies.
     dof: Vec<Option<usize>>,
     n_free: usize,
+    /// Per contact point: where the slots of its surface's zones start in `Loads::turning`.
+    first_zone_slot: Vec<usize>,
 }
 
 /// Poses and velocities of all bodies at one state.
@@ -190,7 +197,15 @@ impl System {
                 })
             })
             .collect();
-        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free }
+        let first_zone_slot = contacts
+            .iter()
+            .scan(0, |next, c| {
+                let first = *next;
+                *next += surfaces[c.surface].zones.len();
+                Some(first)
+            })
+            .collect();
+        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free, first_zone_slot }
     }
 
     pub fn n_dof(&self) -> usize {
@@ -337,8 +352,9 @@ impl System {
             };
             // The wings carry their width share of the strip, the centre part the rest.
             let (mut centre, mut wings, mut wing_pressure) = (0.0, 0.0, 0.0);
-            for z in surface.zones.iter().filter(|z| s >= z.from_m && s <= z.to_m) {
-                let p = z.laws[c.tissue].pressure(d, d_max) + z.damping_n_s_per_m3[c.tissue] * d_rate;
+            let turning = &mut loads.turning[self.first_zone_slot[i]..][..surface.zones.len()];
+            for (z, turning) in surface.zones.iter().zip(turning).filter(|(z, _)| s >= z.from_m && s <= z.to_m) {
+                let p = z.laws[c.tissue].pressure_at(d, d_max, turning) + z.damping_n_s_per_m3[c.tissue] * d_rate;
                 if z.width_fraction < 1.0 {
                     wings += z.width_fraction;
                     wing_pressure += z.width_fraction * p;
@@ -387,6 +403,7 @@ impl System {
             surface_force: vec![Vec2::zeros(); self.surfaces.len()],
             floor_contact_moment: 0.0,
             contact: vec![[0.0; 4]; self.contacts.len()],
+            turning: vec![TurningPoint::default(); self.contacts.iter().map(|c| self.surfaces[c.surface].zones.len()).sum()],
             kinematics: Kinematics::default(),
         }
     }
