@@ -134,7 +134,9 @@ impl ContactLaw {
     /// `pressure`, with the curves' values at the turning point kept in
     /// `turning`: they change only when `d_max` does, so that while a contact
     /// unloads each evaluation looks up one curve value instead of three.
-    #[inline]
+    /// Always inlined: as a call it made the contact loop spill and reload
+    /// its registers around every zone.
+    #[inline(always)]
     pub fn pressure_at(&self, d: f64, d_max: f64, turning: &mut TurningPoint) -> f64 {
         if d <= 0.0 {
             return 0.0;

@@ -249,23 +249,17 @@ impl System {
 
     fn kinematics_into(&self, y: &[f64], k: &mut Kinematics) {
         let nv = self.n_dof();
+        // Each list is refilled by one `extend` over the bodies, which reserves
+        // once and writes without growing, instead of a push per body and list.
         k.pose.clear();
+        k.pose.extend(self.bodies.iter().zip(&self.dof).map(|(b, dof)| match dof {
+            Some(i) => Pose { position: Vec2::new(y[*i], y[i + 1]), angle: y[i + 2] },
+            None => b.pose0,
+        }));
         k.velocity.clear();
+        k.velocity.extend(self.dof.iter().map(|dof| dof.map_or(Vec2::zeros(), |i| Vec2::new(y[nv + i], y[nv + i + 1]))));
         k.rate.clear();
-        for (b, dof) in self.bodies.iter().zip(&self.dof) {
-            match dof {
-                Some(i) => {
-                    k.pose.push(Pose { position: Vec2::new(y[*i], y[i + 1]), angle: y[i + 2] });
-                    k.velocity.push(Vec2::new(y[nv + i], y[nv + i + 1]));
-                    k.rate.push(y[nv + i + 2]);
-                }
-                None => {
-                    k.pose.push(b.pose0);
-                    k.velocity.push(Vec2::zeros());
-                    k.rate.push(0.0);
-                }
-            }
-        }
+        k.rate.extend(self.dof.iter().map(|dof| dof.map_or(0.0, |i| y[nv + i + 2])));
         k.rotation.clear();
         k.rotation.extend(k.pose.iter().map(|p| Rotation::new(p.angle)));
         k.surface.clear();
