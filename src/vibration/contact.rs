@@ -16,7 +16,8 @@ pub struct Curve {
 /// tissue and seat curves within a few per cent of a segment).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SampledCurve {
-    dx: f64,
+    /// Samples per metre: the lookup multiplies by it instead of dividing by the spacing.
+    per_m: f64,
     y: Vec<f64>,
 }
 
@@ -26,13 +27,13 @@ impl SampledCurve {
     pub fn new(curve: &Curve) -> SampledCurve {
         let x_end = curve.points.last().map_or(1.0, |p| p.0);
         let dx = x_end / Self::SAMPLES as f64;
-        SampledCurve { dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
+        SampledCurve { per_m: 1.0 / dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
     }
 
     /// Inlined into the contact loop of the equations of motion, like `ContactLaw::pressure`.
     #[inline]
     pub fn value(&self, x: f64) -> f64 {
-        let u = (x / self.dx).max(0.0);
+        let u = (x * self.per_m).max(0.0);
         let i = (u as usize).min(self.y.len() - 2);
         let w = u - i as f64;
         self.y[i] + w * (self.y[i + 1] - self.y[i])

@@ -165,6 +165,9 @@ pub struct System {
     n_free: usize,
     /// Per contact point: where the slots of its surface's zones start in `Loads::turning`.
     first_zone_slot: Vec<usize>,
+    /// Per body: `1/m` and `1/I`, so that the equations of motion multiply instead of divide.
+    inverse_mass: Vec<f64>,
+    inverse_inertia: Vec<f64>,
 }
 
 /// Poses and velocities of all bodies at one state.
@@ -205,7 +208,9 @@ impl System {
                 Some(first)
             })
             .collect();
-        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free, first_zone_slot }
+        let inverse_mass = bodies.iter().map(|b| 1.0 / b.mass_kg).collect();
+        let inverse_inertia = bodies.iter().map(|b| 1.0 / b.inertia_kg_m2).collect();
+        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free, first_zone_slot, inverse_mass, inverse_inertia }
     }
 
     pub fn n_dof(&self) -> usize {
@@ -446,12 +451,12 @@ impl System {
         let nv = self.n_dof();
         let (pitch, pitch_rate) = (y[2 * nv], y[2 * nv + 1]);
         let gravity = rotate(-pitch, Vec2::new(0.0, -self.gravity_m_per_s2));
-        for (b, body) in self.bodies.iter().enumerate() {
+        for b in 0..self.bodies.len() {
             let Some(i) = self.dof[b] else { continue };
             let frame_acc = self.frame_acceleration(input, pitch_rate, k.pose[b].position, k.velocity[b]);
-            let acc = loads.force[b] / body.mass_kg + gravity - frame_acc;
+            let acc = loads.force[b] * self.inverse_mass[b] + gravity - frame_acc;
             dy[i..i + 3].copy_from_slice(&y[nv + i..nv + i + 3]);
-            dy[nv + i..nv + i + 3].copy_from_slice(&[acc.x, acc.y, loads.moment[b] / body.inertia_kg_m2 - input.pitch_acc]);
+            dy[nv + i..nv + i + 3].copy_from_slice(&[acc.x, acc.y, loads.moment[b] * self.inverse_inertia[b] - input.pitch_acc]);
         }
         dy[2 * nv] = pitch_rate;
         dy[2 * nv + 1] = input.pitch_acc;
