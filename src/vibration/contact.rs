@@ -132,9 +132,10 @@ impl ContactLaw {
         self.pressure_at(d, d_max, &mut TurningPoint::default())
     }
 
-    /// `pressure`, with the curves' values at the turning point kept in
-    /// `turning`: they change only when `d_max` does, so that while a contact
-    /// unloads each evaluation looks up one curve value instead of three.
+    /// `pressure`, with the unloading curve's scale through the turning point
+    /// kept in `turning`: it changes only when `d_max` does, so that while a
+    /// contact unloads each evaluation looks up one curve value instead of
+    /// three and does not divide.
     /// Always inlined: as a call it made the contact loop spill and reload
     /// its registers around every zone.
     #[inline(always)]
@@ -147,24 +148,23 @@ impl ContactLaw {
             return loading.value(d);
         }
         if turning.d_max != d_max {
-            *turning = TurningPoint { d_max, loading: loading.value(d_max), unloading: unloading.value(d_max) };
+            *turning = TurningPoint { d_max, scale: loading.value(d_max) / unloading.value(d_max) };
         }
-        turning.loading * unloading.value(d) / turning.unloading
+        turning.scale * unloading.value(d)
     }
 }
 
-/// Loading and unloading pressure of a `ContactLaw` at the deepest
-/// penetration `d_max` they were found for (none yet: `d_max` is NaN).
+/// The factor that takes a `ContactLaw`'s unloading curve through its loading
+/// curve at the deepest penetration `d_max` it was found for (none yet: `d_max` is NaN).
 #[derive(Clone, Copy, Debug)]
 pub struct TurningPoint {
     d_max: f64,
-    loading: f64,
-    unloading: f64,
+    scale: f64,
 }
 
 impl Default for TurningPoint {
     fn default() -> TurningPoint {
-        TurningPoint { d_max: f64::NAN, loading: 0.0, unloading: 0.0 }
+        TurningPoint { d_max: f64::NAN, scale: 0.0 }
     }
 }
 
