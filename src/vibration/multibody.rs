@@ -295,15 +295,28 @@ impl System {
         }
     }
 
+    /// Force `f` on body `b` (none: the floor) at `arm` from its centre of
+    /// mass, and the pitch moment `m`, added to its loads in one update.
+    #[inline]
+    fn apply_at_arm(loads: &mut Loads, b: Option<usize>, arm: Vec2, f: Vec2, m: f64) {
+        if let Some(i) = b {
+            loads.force[i] += f;
+            loads.moment[i] += moment_y(arm, f) + m;
+        }
+    }
+
     fn bushing_loads(&self, k: &Kinematics, loads: &mut Loads) {
         for (j, bu) in self.bushings.iter().enumerate() {
             let (parent, parent_rotation, parent_v, parent_w) = Self::frame(k, bu.parent);
             let child = k.pose[bu.child];
-            let pa = parent.position + parent_rotation.apply(bu.parent_point);
-            let pc = k.point(bu.child, bu.child_point);
+            // Arms from the centres of mass to the joint, shared by the joint's
+            // position, its velocity and the moments of its force.
+            let parent_arm = parent_rotation.apply(bu.parent_point);
+            let child_arm = k.rotation[bu.child].apply(bu.child_point);
+            let (pa, pc) = (parent.position + parent_arm, child.position + child_arm);
             let axes = bu.axes.then(parent_rotation);
             let gap = axes.inverse_apply(pc - pa);
-            let gap_rate = axes.inverse_apply(Self::point_velocity(k, Some(bu.child), pc) - (parent_v + cross_y(parent_w, pa - parent.position)));
+            let gap_rate = axes.inverse_apply(k.velocity[bu.child] + cross_y(k.rate[bu.child], child_arm) - (parent_v + cross_y(parent_w, parent_arm)));
             let bend = child.angle - parent.angle - bu.neutral_angle;
             let bend_rate = k.rate[bu.child] - parent_w;
             let [kx, kz, kr] = bu.stiffness;
@@ -311,12 +324,8 @@ impl System {
             let carried = [kx * gap.x + cx * gap_rate.x, kz * gap.y + cz * gap_rate.y, kr * bend + cr * bend_rate];
             loads.bushing[j] = carried;
             let f = axes.apply(Vec2::new(carried[0], carried[1]));
-            Self::apply(loads, Some(bu.child), k, pc, -f);
-            Self::apply(loads, bu.parent, k, pa, f);
-            loads.moment[bu.child] -= carried[2];
-            if let Some(p) = bu.parent {
-                loads.moment[p] += carried[2];
-            }
+            Self::apply_at_arm(loads, Some(bu.child), child_arm, -f, -carried[2]);
+            Self::apply_at_arm(loads, bu.parent, parent_arm, f, carried[2]);
         }
     }
 
