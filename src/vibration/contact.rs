@@ -16,7 +16,8 @@ pub struct Curve {
 /// tissue and seat curves within a few per cent of a segment).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SampledCurve {
-    dx: f64,
+    /// Samples per metre: the lookup multiplies by it instead of dividing by the spacing.
+    per_m: f64,
     y: Vec<f64>,
 }
 
@@ -26,11 +27,13 @@ impl SampledCurve {
     pub fn new(curve: &Curve) -> SampledCurve {
         let x_end = curve.points.last().map_or(1.0, |p| p.0);
         let dx = x_end / Self::SAMPLES as f64;
-        SampledCurve { dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
+        SampledCurve { per_m: 1.0 / dx, y: (0..=Self::SAMPLES).map(|i| curve.value(i as f64 * dx)).collect() }
     }
 
+    /// Inlined into the contact loop of the equations of motion, like `ContactLaw::pressure`.
+    #[inline]
     pub fn value(&self, x: f64) -> f64 {
-        let u = (x / self.dx).max(0.0);
+        let u = (x * self.per_m).max(0.0);
         let i = (u as usize).min(self.y.len() - 2);
         let w = u - i as f64;
         self.y[i] + w * (self.y[i + 1] - self.y[i])
@@ -124,7 +127,19 @@ impl ContactLaw {
     /// of the current contact: on the loading curve while it goes deeper,
     /// otherwise on the unloading curve scaled through the turning point
     /// (MADYMO's hysteresis model for seat foam, thesis §2.3.1).
+    #[inline]
     pub fn pressure(&self, d: f64, d_max: f64) -> f64 {
+        self.pressure_at(d, d_max, &mut TurningPoint::default())
+    }
+
+    /// `pressure`, with the unloading curve's scale through the turning point
+    /// kept in `turning`: it changes only when `d_max` does, so that while a
+    /// contact unloads each evaluation looks up one curve value instead of
+    /// three and does not divide.
+    /// Always inlined: as a call it made the contact loop spill and reload
+    /// its registers around every zone.
+    #[inline(always)]
+    pub fn pressure_at(&self, d: f64, d_max: f64, turning: &mut TurningPoint) -> f64 {
         if d <= 0.0 {
             return 0.0;
         }
@@ -132,7 +147,24 @@ impl ContactLaw {
         if d >= d_max {
             return loading.value(d);
         }
-        loading.value(d_max) * unloading.value(d) / unloading.value(d_max)
+        if turning.d_max != d_max {
+            *turning = TurningPoint { d_max, scale: loading.value(d_max) / unloading.value(d_max) };
+        }
+        turning.scale * unloading.value(d)
+    }
+}
+
+/// The factor that takes a `ContactLaw`'s unloading curve through its loading
+/// curve at the deepest penetration `d_max` it was found for (none yet: `d_max` is NaN).
+#[derive(Clone, Copy, Debug)]
+pub struct TurningPoint {
+    d_max: f64,
+    scale: f64,
+}
+
+impl Default for TurningPoint {
+    fn default() -> TurningPoint {
+        TurningPoint { d_max: f64::NAN, scale: 0.0 }
     }
 }
 
@@ -187,6 +219,15 @@ mod tests {
         assert!(unloading < l.loading.value(0.01), "{unloading}");
         assert!((l.pressure(0.015 - 1e-12, 0.015) - 2000.0).abs() < 1e-6);
         assert_eq!(l.pressure(-0.001, 0.015), 0.0);
+    }
+
+    #[test]
+    fn kept_turning_points_give_the_same_pressures() {
+        let l = law();
+        let mut turning = TurningPoint::default();
+        for (d, d_max) in [(0.01, 0.015), (0.012, 0.015), (0.016, 0.016), (0.005, 0.016), (0.0, 0.016), (0.011, 0.012)] {
+            assert_eq!(l.pressure_at(d, d_max, &mut turning), l.pressure(d, d_max), "{d} {d_max}");
+        }
     }
 
     #[test]

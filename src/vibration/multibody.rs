@@ -7,7 +7,7 @@
 //! State `y = [q, v, φ, φ̇]`: `(x, z, θ)` and their rates for every free body,
 //! then the floor pitch angle and rate.
 
-use super::contact::ContactLaw;
+use super::contact::{ContactLaw, TurningPoint};
 use super::planar::{cross_y, moment_y, rotate, Pose, Rotation, Vec2};
 
 #[derive(Clone, Debug)]
@@ -130,8 +130,21 @@ pub struct Loads {
     /// Per contact point: penetration, position along the surface, normal force
     /// and the friction spring's unclipped force.
     pub contact: Vec<[f64; 4]>,
-    /// Scratch space of the evaluation, kept to save allocations.
+    /// Per contact point and zone of its surface (from `System::first_zone_slot`):
+    /// the contact law's turning point, kept between evaluations (it moves only
+    /// with the contact memory). One flat list, as loads are cloned at every
+    /// communication step.
+    turning: Vec<TurningPoint>,
+    /// Kinematics of the state last evaluated, kept to save allocations and
+    /// for outputs of that state.
     kinematics: Kinematics,
+}
+
+impl Loads {
+    /// Poses and velocities at the state these loads were found for.
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
 }
 
 /// Friction of skin and clothing on the cover before it slides: a tangential
@@ -150,6 +163,11 @@ pub struct System {
     /// Free bodies' offset in `q`; `None` for fixed bodies.
     dof: Vec<Option<usize>>,
     n_free: usize,
+    /// Per contact point: where the slots of its surface's zones start in `Loads::turning`.
+    first_zone_slot: Vec<usize>,
+    /// Per body: `1/m` and `1/I`, so that the equations of motion multiply instead of divide.
+    inverse_mass: Vec<f64>,
+    inverse_inertia: Vec<f64>,
 }
 
 /// Poses and velocities of all bodies at one state.
@@ -164,6 +182,7 @@ pub struct Kinematics {
 }
 
 impl Kinematics {
+    #[inline]
     fn point(&self, b: usize, local: Vec2) -> Vec2 {
         self.pose[b].position + self.rotation[b].apply(local)
     }
@@ -181,7 +200,17 @@ impl System {
                 })
             })
             .collect();
-        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free }
+        let first_zone_slot = contacts
+            .iter()
+            .scan(0, |next, c| {
+                let first = *next;
+                *next += surfaces[c.surface].zones.len();
+                Some(first)
+            })
+            .collect();
+        let inverse_mass = bodies.iter().map(|b| 1.0 / b.mass_kg).collect();
+        let inverse_inertia = bodies.iter().map(|b| 1.0 / b.inertia_kg_m2).collect();
+        System { bodies, bushings, tissues, surfaces, contacts, gravity_m_per_s2, dof, n_free, first_zone_slot, inverse_mass, inverse_inertia }
     }
 
     pub fn n_dof(&self) -> usize {
@@ -225,23 +254,17 @@ impl System {
 
     fn kinematics_into(&self, y: &[f64], k: &mut Kinematics) {
         let nv = self.n_dof();
+        // Each list is refilled by one `extend` over the bodies, which reserves
+        // once and writes without growing, instead of a push per body and list.
         k.pose.clear();
+        k.pose.extend(self.bodies.iter().zip(&self.dof).map(|(b, dof)| match dof {
+            Some(i) => Pose { position: Vec2::new(y[*i], y[i + 1]), angle: y[i + 2] },
+            None => b.pose0,
+        }));
         k.velocity.clear();
+        k.velocity.extend(self.dof.iter().map(|dof| dof.map_or(Vec2::zeros(), |i| Vec2::new(y[nv + i], y[nv + i + 1]))));
         k.rate.clear();
-        for (b, dof) in self.bodies.iter().zip(&self.dof) {
-            match dof {
-                Some(i) => {
-                    k.pose.push(Pose { position: Vec2::new(y[*i], y[i + 1]), angle: y[i + 2] });
-                    k.velocity.push(Vec2::new(y[nv + i], y[nv + i + 1]));
-                    k.rate.push(y[nv + i + 2]);
-                }
-                None => {
-                    k.pose.push(b.pose0);
-                    k.velocity.push(Vec2::zeros());
-                    k.rate.push(0.0);
-                }
-            }
-        }
+        k.rate.extend(self.dof.iter().map(|dof| dof.map_or(0.0, |i| y[nv + i + 2])));
         k.rotation.clear();
         k.rotation.extend(k.pose.iter().map(|p| Rotation::new(p.angle)));
         k.surface.clear();
@@ -252,16 +275,19 @@ impl System {
     }
 
     /// Pose, rotation, velocity and rate of body `b` (the floor for `None`).
+    #[inline]
     fn frame(k: &Kinematics, b: Option<usize>) -> (Pose, Rotation, Vec2, f64) {
         b.map_or((Pose::ORIGIN, Rotation::IDENTITY, Vec2::zeros(), 0.0), |i| (k.pose[i], k.rotation[i], k.velocity[i], k.rate[i]))
     }
 
     /// Material velocity of the point at frame position `p` on body `b`.
+    #[inline]
     fn point_velocity(k: &Kinematics, b: Option<usize>, p: Vec2) -> Vec2 {
         let (pose, _, v, w) = Self::frame(k, b);
         v + cross_y(w, p - pose.position)
     }
 
+    #[inline]
     fn apply(loads: &mut Loads, b: Option<usize>, k: &Kinematics, at: Vec2, f: Vec2) {
         if let Some(i) = b {
             loads.force[i] += f;
@@ -269,15 +295,28 @@ impl System {
         }
     }
 
+    /// Force `f` on body `b` (none: the floor) at `arm` from its centre of
+    /// mass, and the pitch moment `m`, added to its loads in one update.
+    #[inline]
+    fn apply_at_arm(loads: &mut Loads, b: Option<usize>, arm: Vec2, f: Vec2, m: f64) {
+        if let Some(i) = b {
+            loads.force[i] += f;
+            loads.moment[i] += moment_y(arm, f) + m;
+        }
+    }
+
     fn bushing_loads(&self, k: &Kinematics, loads: &mut Loads) {
         for (j, bu) in self.bushings.iter().enumerate() {
             let (parent, parent_rotation, parent_v, parent_w) = Self::frame(k, bu.parent);
             let child = k.pose[bu.child];
-            let pa = parent.position + parent_rotation.apply(bu.parent_point);
-            let pc = k.point(bu.child, bu.child_point);
+            // Arms from the centres of mass to the joint, shared by the joint's
+            // position, its velocity and the moments of its force.
+            let parent_arm = parent_rotation.apply(bu.parent_point);
+            let child_arm = k.rotation[bu.child].apply(bu.child_point);
+            let (pa, pc) = (parent.position + parent_arm, child.position + child_arm);
             let axes = bu.axes.then(parent_rotation);
             let gap = axes.inverse_apply(pc - pa);
-            let gap_rate = axes.inverse_apply(Self::point_velocity(k, Some(bu.child), pc) - (parent_v + cross_y(parent_w, pa - parent.position)));
+            let gap_rate = axes.inverse_apply(k.velocity[bu.child] + cross_y(k.rate[bu.child], child_arm) - (parent_v + cross_y(parent_w, parent_arm)));
             let bend = child.angle - parent.angle - bu.neutral_angle;
             let bend_rate = k.rate[bu.child] - parent_w;
             let [kx, kz, kr] = bu.stiffness;
@@ -285,16 +324,13 @@ impl System {
             let carried = [kx * gap.x + cx * gap_rate.x, kz * gap.y + cz * gap_rate.y, kr * bend + cr * bend_rate];
             loads.bushing[j] = carried;
             let f = axes.apply(Vec2::new(carried[0], carried[1]));
-            Self::apply(loads, Some(bu.child), k, pc, -f);
-            Self::apply(loads, bu.parent, k, pa, f);
-            loads.moment[bu.child] -= carried[2];
-            if let Some(p) = bu.parent {
-                loads.moment[p] += carried[2];
-            }
+            Self::apply_at_arm(loads, Some(bu.child), child_arm, -f, -carried[2]);
+            Self::apply_at_arm(loads, bu.parent, parent_arm, f, carried[2]);
         }
     }
 
     /// Penetration `d`, position along the surface `s`, point and surface axes.
+    #[inline]
     fn contact_geometry(&self, k: &Kinematics, c: &ContactPoint) -> (f64, f64, Vec2, Vec2, Vec2) {
         let [origin, t, n] = k.surface[c.surface];
         let p = k.point(c.body, c.point);
@@ -324,8 +360,9 @@ impl System {
             };
             // The wings carry their width share of the strip, the centre part the rest.
             let (mut centre, mut wings, mut wing_pressure) = (0.0, 0.0, 0.0);
-            for z in surface.zones.iter().filter(|z| s >= z.from_m && s <= z.to_m) {
-                let p = z.laws[c.tissue].pressure(d, d_max) + z.damping_n_s_per_m3[c.tissue] * d_rate;
+            let turning = &mut loads.turning[self.first_zone_slot[i]..][..surface.zones.len()];
+            for (z, turning) in surface.zones.iter().zip(turning).filter(|(z, _)| s >= z.from_m && s <= z.to_m) {
+                let p = z.laws[c.tissue].pressure_at(d, d_max, turning) + z.damping_n_s_per_m3[c.tissue] * d_rate;
                 if z.width_fraction < 1.0 {
                     wings += z.width_fraction;
                     wing_pressure += z.width_fraction * p;
@@ -374,6 +411,7 @@ impl System {
             surface_force: vec![Vec2::zeros(); self.surfaces.len()],
             floor_contact_moment: 0.0,
             contact: vec![[0.0; 4]; self.contacts.len()],
+            turning: vec![TurningPoint::default(); self.contacts.iter().map(|c| self.surfaces[c.surface].zones.len()).sum()],
             kinematics: Kinematics::default(),
         }
     }
@@ -422,12 +460,12 @@ impl System {
         let nv = self.n_dof();
         let (pitch, pitch_rate) = (y[2 * nv], y[2 * nv + 1]);
         let gravity = rotate(-pitch, Vec2::new(0.0, -self.gravity_m_per_s2));
-        for (b, body) in self.bodies.iter().enumerate() {
+        for b in 0..self.bodies.len() {
             let Some(i) = self.dof[b] else { continue };
             let frame_acc = self.frame_acceleration(input, pitch_rate, k.pose[b].position, k.velocity[b]);
-            let acc = loads.force[b] / body.mass_kg + gravity - frame_acc;
+            let acc = loads.force[b] * self.inverse_mass[b] + gravity - frame_acc;
             dy[i..i + 3].copy_from_slice(&y[nv + i..nv + i + 3]);
-            dy[nv + i..nv + i + 3].copy_from_slice(&[acc.x, acc.y, loads.moment[b] / body.inertia_kg_m2 - input.pitch_acc]);
+            dy[nv + i..nv + i + 3].copy_from_slice(&[acc.x, acc.y, loads.moment[b] * self.inverse_inertia[b] - input.pitch_acc]);
         }
         dy[2 * nv] = pitch_rate;
         dy[2 * nv + 1] = input.pitch_acc;
@@ -441,12 +479,7 @@ impl System {
     }
 
     /// Absolute acceleration (floor axes) of the body-local point `local` of body
-    /// `b`, given the state and its derivative.
-    pub fn point_acceleration(&self, y: &[f64], dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
-        self.point_acceleration_in(&self.kinematics(y), y[2 * self.n_dof() + 1], dy, input, b, local)
-    }
-
-    /// `point_acceleration` from kinematics already found and the floor's pitch rate.
+    /// `b`, from the kinematics and derivative of a state and the floor's pitch rate.
     pub fn point_acceleration_in(&self, k: &Kinematics, pitch_rate: f64, dy: &[f64], input: &FloorInput, b: usize, local: Vec2) -> Vec2 {
         let nv = self.n_dof();
         let rho = k.rotation[b].apply(local);
@@ -491,11 +524,12 @@ impl System {
     /// bodies attached to it: fixed bodies and bushings to the floor.
     pub fn floor_reaction(&self, y: &[f64], dy: &[f64], input: &FloorInput, loads: &Loads) -> (Vec2, f64) {
         let k = self.kinematics(y);
-        let gravity = rotate(-y[2 * self.n_dof()], Vec2::new(0.0, -self.gravity_m_per_s2));
+        let (pitch, pitch_rate) = (y[2 * self.n_dof()], y[2 * self.n_dof() + 1]);
+        let gravity = rotate(-pitch, Vec2::new(0.0, -self.gravity_m_per_s2));
         let mut force = Vec2::zeros();
         let mut moment = 0.0;
         for (b, body) in self.bodies.iter().enumerate().filter(|(_, b)| b.fixed) {
-            let acc = self.point_acceleration(y, dy, input, b, Vec2::zeros());
+            let acc = self.point_acceleration_in(&k, pitch_rate, dy, input, b, Vec2::zeros());
             let f = body.mass_kg * (acc - gravity) - loads.force[b];
             force += f;
             moment += moment_y(k.pose[b].position, f) + body.inertia_kg_m2 * input.pitch_acc - loads.moment[b];
@@ -660,7 +694,9 @@ impl Integrator {
     pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory) {
         let [k1, k2, k3, k4] = &mut self.k;
         system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
-        self.start.clone_from(&self.loads.kinematics);
+        // Keep the first stage's kinematics; the buffers swapped into the loads
+        // are scratch that the next evaluation overwrites (no copy, no allocation).
+        std::mem::swap(&mut self.start, &mut self.loads.kinematics);
         system.remember(&self.loads, memory);
         let hysteresis = mode(settling, memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {
