@@ -592,18 +592,18 @@ impl Settled {
 
     /// The seat-pressure results at the current state.
     pub fn result(&self) -> SeatedResult {
+        self.result_with_mat().0
+    }
+
+    /// The results and the pressure-mat reading they were found from.
+    pub fn result_with_mat(&self) -> (SeatedResult, SensorMap) {
         let states = self.states();
         let sensors = self.mat(&states);
         let mut result = self.case.evaluate(&self.model, &self.u, &states, &sensors);
         result.load_steps = self.steps.len();
         result.iterations = self.steps.iter().map(|s| s.iterations).sum();
         result.augmentations = self.steps.iter().map(|s| s.augmentations).sum();
-        result
-    }
-
-    /// The pressure-mat reading at the current state.
-    pub fn sensors(&self) -> SensorMap {
-        self.mat(&self.states())
+        (result, sensors)
     }
 
     fn mat(&self, states: &[NodeContact]) -> SensorMap {

@@ -50,7 +50,7 @@ const SCALARS: usize = 12;
 
 impl PressureOutputs {
     pub fn of(settled: &Settled) -> Self {
-        let r: SeatedResult = settled.result();
+        let (r, mat): (SeatedResult, _) = settled.result_with_mat();
         Self {
             max_pressure: r.max_pressure,
             peak_nodal_pressure: r.peak_nodal_pressure,
@@ -63,7 +63,7 @@ impl PressureOutputs {
             von_mises_near_coccyx: r.peak_von_mises_near_coccyx,
             seat_force: r.contact_force.z,
             centre_of_pressure: r.centre_of_pressure,
-            map: settled.sensors().pressure,
+            map: mat.pressure,
         }
     }
 
