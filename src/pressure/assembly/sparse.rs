@@ -79,16 +79,18 @@ impl SparseMatrix {
     /// # Panics
     /// If a node pair is not coupled in the pattern.
     pub fn add_node_block(&mut self, nodes: &[usize], entry: impl Fn(usize, usize) -> f64) {
+        let col_ptrs = self.symbolic.col_ptrs();
         for (b, &nb) in nodes.iter().enumerate() {
-            for j in 0..3 {
-                let col = 3 * nb + j;
-                for (a, &na) in nodes.iter().enumerate() {
-                    // The three DOFs of a node are consecutive rows.
-                    let first = self
-                        .position(3 * na, col)
-                        .expect("node pair outside the sparsity pattern");
+            // A node's three columns share one pattern, and its three DOFs
+            // are consecutive rows: one search finds the 3 × 3 block.
+            let column_length = col_ptrs[3 * nb + 1] - col_ptrs[3 * nb];
+            for (a, &na) in nodes.iter().enumerate() {
+                let first = self
+                    .position(3 * na, 3 * nb)
+                    .expect("node pair outside the sparsity pattern");
+                for j in 0..3 {
                     for i in 0..3 {
-                        self.values[first + i] += entry(3 * a + i, 3 * b + j);
+                        self.values[first + j * column_length + i] += entry(3 * a + i, 3 * b + j);
                     }
                 }
             }
