@@ -452,8 +452,12 @@ impl FmuModel for HumanSeatVibration {
         Ok(())
     }
 
+    /// Outputs at the inputs as set now (the accelerations feel the floor's
+    /// at once); the evaluation then serves the next step's first stage.
     fn update_outputs(&mut self) {
+        let input = self.floor_input();
         if let Some(sim) = self.multibody.as_mut() {
+            sim.input = input;
             sim.update_outputs();
         }
     }

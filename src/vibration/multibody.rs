@@ -562,7 +562,7 @@ impl System {
         let mut integrator = Integrator::new(self);
         let h = 2.5e-4;
         for _ in 0..(max_settling_s / h).ceil() as usize {
-            integrator.step(self, y, h, |_| FloorInput::default(), true, memory);
+            integrator.step(self, y, h, |_| FloorInput::default(), true, memory, None);
             let bleed = (-RELAXATION_RATE_PER_S * h).exp();
             y[nv..2 * nv].iter_mut().for_each(|v| *v *= bleed);
             if y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
@@ -690,14 +690,26 @@ impl Integrator {
 
     /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`. The
     /// first stage, at the state the last step ended in, also updates the
-    /// contact memory, so no extra evaluation is spent on it.
-    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory) {
+    /// contact memory, so no extra evaluation is spent on it; `first` is that
+    /// stage if the caller has evaluated it already (`dy/dt` and loads at `y`,
+    /// `input(0)` and `memory`), and its kinematics are taken from those loads.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory, first: Option<(&[f64], &mut Loads)>) {
         let [k1, k2, k3, k4] = &mut self.k;
-        system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
+        let first_loads = match first {
+            Some((dy, loads)) => {
+                k1.copy_from_slice(dy);
+                loads
+            }
+            None => {
+                system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
+                &mut self.loads
+            }
+        };
         // Keep the first stage's kinematics; the buffers swapped into the loads
         // are scratch that the next evaluation overwrites (no copy, no allocation).
-        std::mem::swap(&mut self.start, &mut self.loads.kinematics);
-        system.remember(&self.loads, memory);
+        std::mem::swap(&mut self.start, &mut first_loads.kinematics);
+        system.remember(first_loads, memory);
         let hysteresis = mode(settling, memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {
             *s = yi + 0.5 * h * ki;

@@ -21,6 +21,9 @@ pub struct SeatedVibration {
     integrator: Integrator,
     dy: Vec<f64>,
     loads: Loads,
+    /// `dy` and `loads` were evaluated at the current `y`, `input` and
+    /// `memory` (by `update_outputs`): the next step's first stage.
+    first_stage_ready: bool,
     /// The settled state.
     settled: Vec<f64>,
     /// Vertical pelvis and seat-surface accelerations at the start of the last
@@ -64,6 +67,7 @@ impl SeatedVibration {
             integrator,
             dy,
             loads,
+            first_stage_ready: false,
             pelvis_acc_z_at_step_start: 0.0,
             seat_surface_acc_z_at_step_start: 0.0,
             settling_residual_n,
@@ -102,7 +106,10 @@ impl SeatedVibration {
         let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
         let system = &self.occupant.system;
         let pitch_rate = self.y[2 * system.n_dof() + 1];
-        self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory);
+        // The output evaluation at this state is the first stage, unless the input moved since.
+        let first = (self.first_stage_ready && input == self.input).then_some((&self.dy[..], &mut self.loads));
+        self.first_stage_ready = false;
+        self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory, first);
         let (k1, start) = self.integrator.first_stage();
         self.pelvis_acc_z_at_step_start = system.point_acceleration_in(start, pitch_rate, k1, &input, self.occupant.pelvis, Vec2::zeros()).y;
         self.seat_surface_acc_z_at_step_start = system.interface_acceleration_z(start, pitch_rate, k1, &input, self.occupant.ischial_tuberosity, &self.memory.d_max);
@@ -118,6 +125,7 @@ impl SeatedVibration {
     pub fn update_outputs(&mut self) {
         let system = &self.occupant.system;
         system.derivative(&self.y, &self.input, Hysteresis::Active(&self.memory), &mut self.dy, &mut self.loads);
+        self.first_stage_ready = true;
     }
 
 
@@ -333,5 +341,25 @@ mod tests {
         }
         assert_eq!(copy.y, sim.y);
         assert!(copy.load_state(&saved[1..]).is_err());
+    }
+
+    /// A step after an output evaluation takes its first stage from it; with
+    /// the input unchanged that is the same evaluation, so the motion is too.
+    #[test]
+    fn reading_outputs_between_steps_does_not_change_the_motion() {
+        let mut read = settled("standard_car_seat.xml");
+        let mut unread = read.clone();
+        let h = read.stable_step();
+        let rate = FloorInput { acc: Vec2::new(0.5, 40.0), pitch_acc: 1.0 };
+        let mut input = FloorInput::default();
+        for _ in 0..300 {
+            read.input = input;
+            read.update_outputs();
+            read.step(h, input, rate).unwrap();
+            unread.step(h, input, rate).unwrap();
+            input = read.input;
+        }
+        assert_eq!(read.y, unread.y);
+        assert_eq!(read.memory.d_max, unread.memory.d_max);
     }
 }
