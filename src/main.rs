@@ -571,16 +571,24 @@ fn bench_fe(size: f64, repeats: usize) -> Result<(), String> {
     let mut times = Vec::new();
     for _ in 0..repeats.max(1) {
         let start = Instant::now();
-        let r = case.solve().map_err(|e| e.to_string())?;
+        let settled = case.settle().map_err(|e| e.to_string())?;
         times.push(start.elapsed().as_secs_f64());
+        let (r, c) = (settled.result(), settled.cost);
         println!(
-            "{:.0} mm: {} nodes, {} elements, {} steps, {} iterations: {:.2} s",
+            "{:.0} mm: {} nodes, {} elements, {} steps, {} iterations: {:.2} s \
+             (factorizations {} x {:.3} s, GMRES {} iterations {:.2} s, evaluations {} x {:.1} ms)",
             size * 1e3,
             r.nodes,
             r.elements,
             r.load_steps,
             r.iterations,
-            times.last().expect("pushed")
+            times.last().expect("pushed"),
+            c.factorizations,
+            c.factorization_s / c.factorizations.max(1) as f64,
+            c.krylov_iterations,
+            c.krylov_s,
+            c.evaluations,
+            1e3 * c.evaluation_s / c.evaluations.max(1) as f64,
         );
     }
     let peak = std::fs::read_to_string("/proc/self/status")

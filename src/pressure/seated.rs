@@ -54,7 +54,7 @@ use super::material::{
 };
 use super::mesh::{structured_box, ElementKind, Mesh, TISSUE_REGION};
 use super::rigid::{PointLoad, RigidBody, SphericalJoint};
-use super::solver::{LoadState, NewtonSolver, SolveError, SolverOptions, StepReport};
+use super::solver::{LoadState, NewtonSolver, SolveCost, SolveError, SolverOptions, StepReport};
 use nalgebra::Vector3;
 
 pub const GRAVITY: f64 = 9.81;
@@ -442,6 +442,7 @@ impl SeatedCase {
             u: sol.u,
             state: LoadState::FULL,
             steps: sol.steps,
+            cost: sol.cost,
         })
     }
 
@@ -507,6 +508,8 @@ pub struct Settled {
     state: LoadState,
     /// Converged increments since the unloaded start.
     pub steps: Vec<StepReport>,
+    /// What those solves cost.
+    pub cost: SolveCost,
 }
 
 impl Settled {
@@ -583,6 +586,7 @@ impl Settled {
         self.u = sol.u;
         self.state = to;
         self.steps.extend(sol.steps);
+        self.cost = self.cost.plus(sol.cost);
         Ok(())
     }
 

@@ -161,6 +161,34 @@ pub struct StepReport {
     pub lu_solves: usize,
 }
 
+/// Where a solve's time went (wall clock).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SolveCost {
+    /// Residual and tangent evaluations, line-search trials included.
+    pub evaluations: usize,
+    pub evaluation_s: f64,
+    /// Numeric factorizations (`L D Lᵀ` and LU fallbacks).
+    pub factorizations: usize,
+    pub factorization_s: f64,
+    /// GMRES iterations and the time of the preconditioned Krylov solves.
+    pub krylov_iterations: usize,
+    pub krylov_s: f64,
+}
+
+impl SolveCost {
+    /// The cost of two solves together.
+    pub fn plus(self, other: Self) -> Self {
+        Self {
+            evaluations: self.evaluations + other.evaluations,
+            evaluation_s: self.evaluation_s + other.evaluation_s,
+            factorizations: self.factorizations + other.factorizations,
+            factorization_s: self.factorization_s + other.factorization_s,
+            krylov_iterations: self.krylov_iterations + other.krylov_iterations,
+            krylov_s: self.krylov_s + other.krylov_s,
+        }
+    }
+}
+
 /// Equilibrium at the end of the path (`λ = 1`).
 #[derive(Clone, Debug)]
 pub struct Solution {
@@ -174,6 +202,7 @@ pub struct Solution {
     pub steps: Vec<StepReport>,
     /// Failed (cut-back) increments.
     pub cutbacks: usize,
+    pub cost: SolveCost,
 }
 
 /// Newton–Raphson solver; keeps the symbolic factorizations between solves
@@ -198,6 +227,8 @@ struct Work<'a, 'b> {
     symmetric_part: SparseMatrix,
     unsymmetric_solves: usize,
     lu_solves: usize,
+    evaluations: usize,
+    evaluation_s: f64,
 }
 
 impl NewtonSolver {
@@ -243,7 +274,10 @@ impl NewtonSolver {
             tangent,
             unsymmetric_solves: 0,
             lu_solves: 0,
+            evaluations: 0,
+            evaluation_s: 0.0,
         };
+        self.linear.cost = SolveCost::default();
         let mut u = u0.to_vec();
         let (mut lambda, mut step) = (0.0, self.options.initial_step.min(self.options.max_step));
         let (mut steps, mut cutbacks) = (Vec::new(), 0);
@@ -297,11 +331,17 @@ impl NewtonSolver {
                 })
             }
         };
+        let cost = SolveCost {
+            evaluations: work.evaluations,
+            evaluation_s: work.evaluation_s,
+            ..self.linear.cost
+        };
         Ok(Solution {
             u,
             reaction,
             steps,
             cutbacks,
+            cost,
         })
     }
 
@@ -454,6 +494,19 @@ impl NewtonSolver {
 /// force scale `max(‖f_int + f_c‖, L‖f_ext‖)` with the rigid-body loads
 /// counted in `f_ext`.
 fn evaluate(
+    work: &mut Work<'_, '_>,
+    u: &[f64],
+    lambda: f64,
+    with_tangent: bool,
+) -> Result<f64, IncrementFailure> {
+    let started = std::time::Instant::now();
+    let evaluated = evaluate_untimed(work, u, lambda, with_tangent);
+    work.evaluations += 1;
+    work.evaluation_s += started.elapsed().as_secs_f64();
+    evaluated
+}
+
+fn evaluate_untimed(
     work: &mut Work<'_, '_>,
     u: &[f64],
     lambda: f64,

@@ -11,7 +11,9 @@
 //! only on the pattern, so each is computed once and reused by every
 //! iteration and load step.
 
+use super::SolveCost;
 use crate::pressure::assembly::SparseMatrix;
+use std::time::Instant;
 use faer::dyn_stack::{GlobalPodBuffer, PodStack};
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LdltRef, SymbolicCholesky, SymmetricOrdering,
@@ -38,6 +40,8 @@ const KRYLOV_TOLERANCE: f64 = 1e-6;
 pub struct LinearSolver {
     symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
+    /// Factorizations and Krylov iterations since the caller last reset it.
+    pub cost: SolveCost,
 }
 
 /// The symbolic `L D Lᵀ` of a pattern and the buffers of its numeric
@@ -85,14 +89,20 @@ impl LinearSolver {
             self.symmetric = Some(SymmetricPart::new(k)?);
         }
         let part = self.symmetric.as_mut().expect("set above");
+        let started = Instant::now();
         part.factorize(symmetric_part);
+        self.cost.factorizations += 1;
+        self.cost.factorization_s += started.elapsed().as_secs_f64();
+        let started = Instant::now();
         let mut x = vec![0.0; b.len()];
-        let converged = gmres(
+        let (converged, iterations) = gmres(
             |v, out| k.mul_vec(v, out),
             |v| part.solve_in_place(v),
             b,
             &mut x,
         );
+        self.cost.krylov_iterations += iterations;
+        self.cost.krylov_s += started.elapsed().as_secs_f64();
         if converged {
             b.copy_from_slice(&x);
         }
@@ -106,11 +116,14 @@ impl LinearSolver {
             self.lu = Some(symbolic);
         }
         let symbolic = self.lu.clone().expect("set above");
+        let started = Instant::now();
+        self.cost.factorizations += 1;
         // faer 0.19's sparse LU panics on an exactly zero pivot (lu.rs,
         // `panic!()`); a singular tangent must become an error instead.
         let factor = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             Lu::try_new_with_symbolic(symbolic, k.as_faer())
         }));
+        self.cost.factorization_s += started.elapsed().as_secs_f64();
         match factor {
             Ok(Ok(lu)) => {
                 lu.solve_in_place(faer::col::from_slice_mut(b));
@@ -169,17 +182,18 @@ impl SymmetricPart {
 /// `M⁻¹ v`. With `M = K_s`, `K M⁻¹` is the identity plus the sliding
 /// friction's coupling, which a stationary refinement could amplify and
 /// GMRES removes in a few iterations. `true`
-/// when the tolerance was reached within [`MAX_KRYLOV`] iterations.
+/// when the tolerance was reached within [`MAX_KRYLOV`] iterations, with
+/// the iterations taken.
 fn gmres(
     apply: impl Fn(&[f64], &mut [f64]),
     mut precondition: impl FnMut(&mut [f64]),
     b: &[f64],
     x: &mut [f64],
-) -> bool {
+) -> (bool, usize) {
     let b_norm = norm(b);
     if b_norm == 0.0 {
         x.fill(0.0);
-        return true;
+        return (true, 0);
     }
     let n = b.len();
     let mut basis: Vec<Vec<f64>> = vec![b.iter().map(|v| v / b_norm).collect()];
@@ -211,7 +225,7 @@ fn gmres(
         let (a, b) = (column[j], column[j + 1]);
         let r = a.hypot(b);
         if !r.is_finite() || r == 0.0 {
-            return false;
+            return (false, j + 1);
         }
         let (c, s) = (a / r, b / r);
         column[j] = r;
@@ -232,11 +246,11 @@ fn gmres(
             for (yi, z) in y.iter().zip(&preconditioned) {
                 x.iter_mut().zip(z).for_each(|(xi, zi)| *xi += yi * zi);
             }
-            return x.iter().all(|v| v.is_finite());
+            return (x.iter().all(|v| v.is_finite()), j + 1);
         }
         basis.push(w.iter().map(|v| v / w_norm).collect());
     }
-    false
+    (false, MAX_KRYLOV)
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
