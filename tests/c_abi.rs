@@ -1,5 +1,5 @@
 //! The FMU driven through its C ABI only: call sequences, bad arguments and
-//! values, FMU state, reset, threads and instance churn.
+//! values, FMU state, reset and threads (instance churn: c_abi_memory.rs).
 
 mod common;
 
@@ -281,31 +281,6 @@ fn instances_on_two_threads_share_nothing() {
         assert_eq!(bits(a), bits(b));
     }
     assert_ne!(bits(&sequential[0]), bits(&sequential[1]));
-}
-
-fn resident_kib() -> usize {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap();
-    let line = status.lines().find(|l| l.starts_with("VmRSS:")).unwrap();
-    line.split_whitespace().nth(1).unwrap().parse().unwrap()
-}
-
-#[test]
-fn many_instantiate_free_cycles_do_not_grow_memory() {
-    let fmu = vibration_fmu();
-    let cycle = || {
-        let instance = initialized(&fmu);
-        run_sine(&instance, 0, 1e-3, 10);
-        let _ = instance.serialize_state().unwrap();
-    };
-    for _ in 0..2000 {
-        cycle();
-    }
-    let before = resident_kib();
-    for _ in 0..20_000 {
-        cycle();
-    }
-    let growth = resident_kib().saturating_sub(before);
-    assert!(growth < 2048, "resident memory grew by {growth} KiB over 20000 cycles");
 }
 
 #[test]
