@@ -287,11 +287,11 @@ impl System {
         v + cross_y(w, p - pose.position)
     }
 
+    /// Force `f` on body `b` (none: the floor) at the frame point `at`.
     #[inline]
     fn apply(loads: &mut Loads, b: Option<usize>, k: &Kinematics, at: Vec2, f: Vec2) {
         if let Some(i) = b {
-            loads.force[i] += f;
-            loads.moment[i] += moment_y(at - k.pose[i].position, f);
+            Self::apply_at_arm(loads, b, at - k.pose[i].position, f, 0.0);
         }
     }
 

@@ -13,13 +13,13 @@
 
 use super::SolveCost;
 use crate::pressure::assembly::SparseMatrix;
-use std::time::Instant;
 use faer::dyn_stack::{GlobalPodBuffer, PodStack};
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LdltRef, SymbolicCholesky, SymmetricOrdering,
 };
 use faer::sparse::linalg::solvers::{Lu, SpSolver, SymbolicLu};
 use faer::{Conj, Parallelism, Side};
+use std::time::Instant;
 
 /// Which factorization a solve used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
