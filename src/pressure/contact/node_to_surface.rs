@@ -14,8 +14,8 @@
 //! `λ_T ← t − P t_n` and the increment is solved again (Uzawa, as for the
 //! normal multipliers), so a stuck node stays stuck to within the tolerance
 //! whatever `ε_T`: with `ε_T` alone, each increment let it creep by
-//! `|t − t_n|/ε_T`, which on the rigid plane lowered the peak shear by 7 %
-//! at `ε_T = 10⁸ Pa/m` and by 20 % at `3·10⁷`.
+//! `|t − t_n|/ε_T`, which on the rigid plane lowered the peak shear by 6 %
+//! at `ε_T = 10⁸ Pa/m` and by 19 % at `3·10⁷`.
 //!
 //! Small sliding: each slave node is paired with the master triangle of its
 //! closest projection in the reference configuration. Within an increment
