@@ -10,10 +10,11 @@
 //! onto the Coulomb cone, `t_trial = P (t_n + λ_T) − ε_T Δs`; stick if
 //! `|t_trial| ≤ μ p`, else `t = μ p t_trial/|t_trial|`. `Δs` is the relative
 //! tangential displacement since the last converged increment, `P = I − n⊗n`.
-//! A sticking node whose elastic slip `|Δs|` exceeds the slip tolerance gets
+//! A sticking node whose elastic slip `|Δs|` exceeds the increment's part of
+//! the slip tolerance (in proportion to its share of the load path) gets
 //! `λ_T ← t − P t_n` and the increment is solved again (Uzawa, as for the
-//! normal multipliers), so a stuck node stays stuck to within the tolerance
-//! whatever `ε_T`: with `ε_T` alone, each increment let it creep by
+//! normal multipliers), so a stuck node creeps by less than the tolerance
+//! over a whole solve whatever `ε_T`: with `ε_T` alone, each increment let it creep by
 //! `|t − t_n|/ε_T`, which on the rigid plane lowered the peak shear by 6 %
 //! at `ε_T = 10⁸ Pa/m` and by 19 % at `3·10⁷`.
 //!
@@ -47,15 +48,17 @@ pub struct ContactSettings {
     pub friction: f64,
     /// Largest accepted penetration (m).
     pub gap_tolerance: f64,
-    /// Largest accepted elastic slip of a sticking node per increment (m).
+    /// Largest accepted creep (elastic slip) of a sticking node over a whole
+    /// solve (m); an increment gets its share of the load path of it.
     pub slip_tolerance: f64,
 }
 
-/// Default slip tolerance: 10 µm per increment. On the buttocks model at
-/// 25 mm (`seatcomfort chapter5`) the rigid-plane peak shear reads 11.0 kPa
-/// with it, 11.0 at 5 µm and 10.9 at 20 µm; the stiff-tissue case, the most
-/// sensitive, 19.0 against 19.7 and 17.0 kPa.
-pub const SLIP_TOLERANCE: f64 = 1e-5;
+/// Default slip tolerance: 20 µm of creep over a solve. On the buttocks
+/// model at 25 mm (`seatcomfort chapter5`, the solver's own load steps) the
+/// rigid-plane peak shear reads 11.0 kPa with it, as with 5 or 10 µm per
+/// increment; the stiff-tissue case, the most sensitive, 19.7 kPa (19.0 at
+/// 10 µm and 17.0 at 20 µm per increment).
+pub const SLIP_TOLERANCE: f64 = 2e-5;
 
 impl ContactSettings {
     /// `ε_T = ε_N` and `μ = 0.3` (a typical skin/seat-fabric value; the
@@ -427,8 +430,14 @@ impl NodeToSurface {
     }
 
     /// Uzawa update of the sticking nodes' tangential multipliers if one of
-    /// them slipped elastically by more than the slip tolerance.
-    fn augment_stick(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
+    /// them slipped elastically by more than `tolerance` (m).
+    fn augment_stick(
+        &mut self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        tolerance: f64,
+    ) -> bool {
         if self.settings.friction == 0.0 {
             return false;
         }
@@ -443,7 +452,7 @@ impl NodeToSurface {
                 (k, r.shear - p * s.traction)
             })
             .collect();
-        if creep <= self.settings.slip_tolerance {
+        if creep <= tolerance {
             return false;
         }
         for (k, multiplier) in updates {
@@ -584,9 +593,9 @@ impl ContactInterface for NodeToSurface {
         removed
     }
 
-    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
+    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64, share: f64) -> bool {
         let normal = self.augment_normal(x0, u, lambda);
-        let stick = self.augment_stick(x0, u, lambda);
+        let stick = self.augment_stick(x0, u, lambda, self.settings.slip_tolerance * share);
         normal || stick
     }
 

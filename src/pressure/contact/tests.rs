@@ -405,8 +405,8 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
 }
 
 /// With a soft tangential penalty (τ/ε_T = 0.75 mm of elastic slip) the
-/// stuck block's base creeps by no more than the slip tolerance per
-/// increment: the tangential multipliers take the friction load instead.
+/// stuck block's base creeps by no more than the slip tolerance over the
+/// solve: the tangential multipliers take the friction load instead.
 #[test]
 fn stuck_node_creeps_within_the_slip_tolerance_whatever_the_penalty() {
     let (model, mut contact) = friction_block(0.15 * FRICTION_Q, None);
@@ -417,7 +417,7 @@ fn stuck_node_creeps_within_the_slip_tolerance_whatever_the_penalty() {
         .iter()
         .map(|&n| sol.u[3 * n].abs())
         .fold(0.0, f64::max);
-    let allowed = sol.steps.len() as f64 * contact.settings.slip_tolerance;
+    let allowed = contact.settings.slip_tolerance;
     let augmentations: usize = sol.steps.iter().map(|s| s.augmentations).sum();
     eprintln!(
         "creep {creep:.2e} m in {} increments ({augmentations} augmentations), τ/ε_T = 7.5e-4 m",
