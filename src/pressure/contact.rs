@@ -45,11 +45,10 @@ pub trait ContactInterface {
         tangent: &mut SparseMatrix,
     ) -> bool;
 
-    /// Augmented Lagrangian update after a converged solve of an increment
-    /// that covers `share` of the solve's load path: returns `true` if a
-    /// tolerance is violated and multipliers were updated (so the increment
-    /// must be solved again).
-    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64, share: f64) -> bool;
+    /// Augmented Lagrangian update after a converged solve: returns `true`
+    /// if the gap tolerance is violated and multipliers were updated (so the
+    /// increment must be solved again).
+    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool;
 
     /// Accepts the converged increment (multipliers, friction history).
     fn commit(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64);

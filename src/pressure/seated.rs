@@ -27,7 +27,6 @@
 //! | tissue variation | `A1`, `A2` × 0.1 and × 10 | thesis §5.5 |
 //! | pelvis tilt | 5° backwards | thesis §5.6.3, Fig. 5.12 |
 //! | contact penalty | `10⁸ Pa/m`, gap tolerance 0.5 mm | numerical: 0.6 mm penalty gap at 57 kPa |
-//! | stick slip tolerance | 20 µm of creep over a solve (tangential multipliers) | numerical: `SLIP_TOLERANCE` in `contact::node_to_surface` |
 //!
 //! [`chapter5`] lists the thesis cases and numbers; `seatcomfort chapter5`
 //! runs them and writes the files of [`write_case`]; [`SensorMap`] is the

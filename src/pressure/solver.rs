@@ -290,7 +290,7 @@ impl NewtonSolver {
             };
             work.lu_solves = 0;
             work.unsymmetric_solves = 0;
-            match self.increment(&mut work, &u, target, target - lambda) {
+            match self.increment(&mut work, &u, target) {
                 Ok((u_new, iterations, augmentations)) => {
                     u = u_new;
                     lambda = target;
@@ -345,15 +345,13 @@ impl NewtonSolver {
         })
     }
 
-    /// Solves one increment from equilibrium `u0` to load factor `lambda`,
-    /// `share` of the path: the converged displacement, Newton iterations
-    /// and augmentation passes.
+    /// Solves one increment from equilibrium `u0` to load factor `lambda`:
+    /// the converged displacement, Newton iterations and augmentation passes.
     fn increment(
         &mut self,
         work: &mut Work<'_, '_>,
         u0: &[f64],
         lambda: f64,
-        share: f64,
     ) -> Result<(Vec<f64>, usize, usize), IncrementFailure> {
         let mut u = u0.to_vec();
         let mut iterations = 0;
@@ -362,7 +360,7 @@ impl NewtonSolver {
             let mut violated = false;
             let motion = work.at(lambda).prescribed;
             for c in work.contacts.iter_mut() {
-                violated |= c.augment(&work.model.mesh.nodes, &u, motion, share);
+                violated |= c.augment(&work.model.mesh.nodes, &u, motion);
             }
             if !violated {
                 return Ok((u, iterations, pass));

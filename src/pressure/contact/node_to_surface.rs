@@ -7,16 +7,9 @@
 //! tolerance (Uzawa iteration), so the tolerance is met whatever `ε_N`.
 //!
 //! Friction: elastic stick with tangential penalty `ε_T` and a return map
-//! onto the Coulomb cone, `t_trial = P (t_n + λ_T) − ε_T Δs`; stick if
+//! onto the Coulomb cone, `t_trial = P t_n − ε_T Δs`; stick if
 //! `|t_trial| ≤ μ p`, else `t = μ p t_trial/|t_trial|`. `Δs` is the relative
 //! tangential displacement since the last converged increment, `P = I − n⊗n`.
-//! A sticking node whose elastic slip `|Δs|` exceeds the increment's part of
-//! the slip tolerance (in proportion to its share of the load path) gets
-//! `λ_T ← t − P t_n` and the increment is solved again (Uzawa, as for the
-//! normal multipliers), so a stuck node creeps by less than the tolerance
-//! over a whole solve whatever `ε_T`: with `ε_T` alone, each increment let it creep by
-//! `|t − t_n|/ε_T`, which on the rigid plane lowered the peak shear by 6 %
-//! at `ε_T = 10⁸ Pa/m` and by 19 % at `3·10⁷`.
 //!
 //! Small sliding: each slave node is paired with the master triangle of its
 //! closest projection in the reference configuration. Within an increment
@@ -48,17 +41,7 @@ pub struct ContactSettings {
     pub friction: f64,
     /// Largest accepted penetration (m).
     pub gap_tolerance: f64,
-    /// Largest accepted creep (elastic slip) of a sticking node over a whole
-    /// solve (m); an increment gets its share of the load path of it.
-    pub slip_tolerance: f64,
 }
-
-/// Default slip tolerance: 20 µm of creep over a solve. On the buttocks
-/// model at 25 mm (`seatcomfort chapter5`, the solver's own load steps) the
-/// rigid-plane peak shear reads 11.0 kPa with it, as with 5 or 10 µm per
-/// increment; the stiff-tissue case, the most sensitive, 19.7 kPa (19.0 at
-/// 10 µm and 17.0 at 20 µm per increment).
-pub const SLIP_TOLERANCE: f64 = 2e-5;
 
 impl ContactSettings {
     /// `ε_T = ε_N` and `μ = 0.3` (a typical skin/seat-fabric value; the
@@ -69,7 +52,6 @@ impl ContactSettings {
             tangential_penalty: penalty,
             friction: 0.3,
             gap_tolerance,
-            slip_tolerance: SLIP_TOLERANCE,
         }
     }
 }
@@ -181,8 +163,6 @@ struct Slave {
     candidates: Vec<usize>,
     multiplier: f64,
     committed_multiplier: f64,
-    /// Tangential multiplier `λ_T` of the current increment (Pa).
-    stick_multiplier: Vector3<f64>,
     /// Tangential traction at the last converged increment (Pa).
     traction: Vector3<f64>,
     /// Projection coordinates used for the slip measure.
@@ -270,7 +250,6 @@ impl NodeToSurface {
                     candidates,
                     multiplier: 0.0,
                     committed_multiplier: 0.0,
-                    stick_multiplier: Vector3::zeros(),
                     traction: Vector3::zeros(),
                     xi,
                     anchor,
@@ -381,7 +360,7 @@ impl NodeToSurface {
             let n = pair.normal;
             let p = Matrix3::identity() - n * n.transpose();
             let slip = p * (pair.relative - s.anchor);
-            let trial = p * (s.traction + s.stick_multiplier) - slip * set.tangential_penalty;
+            let trial = p * s.traction - slip * set.tangential_penalty;
             let limit = set.friction * pressure;
             let d_slip = p * pair.t_op; // ∂(Δs)/∂x
             let d_traction: SMatrix<f64, 3, 12> = if trial.norm() <= limit {
@@ -406,59 +385,6 @@ impl NodeToSurface {
             shear,
             sticking,
         })
-    }
-
-    /// Uzawa update of the normal multipliers if the largest penetration
-    /// exceeds the gap tolerance.
-    fn augment_normal(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
-        let penetration = self
-            .active(x0, u, lambda)
-            .map(|(_, pair, _)| -pair.g)
-            .fold(0.0, f64::max);
-        if penetration <= self.settings.gap_tolerance {
-            return false;
-        }
-        let updates: Vec<(usize, f64)> = self
-            .active(x0, u, lambda)
-            .map(|(k, _, r)| (k, r.pressure))
-            .collect();
-        self.slaves.iter_mut().for_each(|s| s.multiplier = 0.0);
-        for (k, p) in updates {
-            self.slaves[k].multiplier = p;
-        }
-        true
-    }
-
-    /// Uzawa update of the sticking nodes' tangential multipliers if one of
-    /// them slipped elastically by more than `tolerance` (m).
-    fn augment_stick(
-        &mut self,
-        x0: &[Vector3<f64>],
-        u: &[f64],
-        lambda: f64,
-        tolerance: f64,
-    ) -> bool {
-        if self.settings.friction == 0.0 {
-            return false;
-        }
-        let mut creep = 0.0f64;
-        let updates: Vec<(usize, Vector3<f64>)> = self
-            .active(x0, u, lambda)
-            .filter(|(_, _, r)| r.sticking)
-            .map(|(k, pair, r)| {
-                let s = &self.slaves[k];
-                let p = Matrix3::identity() - pair.normal * pair.normal.transpose();
-                creep = creep.max((p * (pair.relative - s.anchor)).norm());
-                (k, r.shear - p * s.traction)
-            })
-            .collect();
-        if creep <= tolerance {
-            return false;
-        }
-        for (k, multiplier) in updates {
-            self.slaves[k].stick_multiplier = multiplier;
-        }
-        true
     }
 
     /// Active pairs (slave index, kinematics, response).
@@ -593,10 +519,23 @@ impl ContactInterface for NodeToSurface {
         removed
     }
 
-    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64, share: f64) -> bool {
-        let normal = self.augment_normal(x0, u, lambda);
-        let stick = self.augment_stick(x0, u, lambda, self.settings.slip_tolerance * share);
-        normal || stick
+    fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
+        let penetration = self
+            .active(x0, u, lambda)
+            .map(|(_, pair, _)| -pair.g)
+            .fold(0.0, f64::max);
+        if penetration <= self.settings.gap_tolerance {
+            return false;
+        }
+        let updates: Vec<(usize, f64)> = self
+            .active(x0, u, lambda)
+            .map(|(k, _, r)| (k, r.pressure))
+            .collect();
+        self.slaves.iter_mut().for_each(|s| s.multiplier = 0.0);
+        for (k, p) in updates {
+            self.slaves[k].multiplier = p;
+        }
+        true
     }
 
     fn commit(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) {
@@ -626,14 +565,12 @@ impl ContactInterface for NodeToSurface {
             }
             s.anchor = relative_position(x0, u, &self.master, s.segment, s.node, &s.xi, lambda);
             s.committed_multiplier = s.multiplier;
-            s.stick_multiplier = Vector3::zeros();
         }
     }
 
     fn revert(&mut self) {
-        self.slaves.iter_mut().for_each(|s| {
-            s.multiplier = s.committed_multiplier;
-            s.stick_multiplier = Vector3::zeros();
-        });
+        self.slaves
+            .iter_mut()
+            .for_each(|s| s.multiplier = s.committed_multiplier);
     }
 }

@@ -404,28 +404,6 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
     );
 }
 
-/// With a soft tangential penalty (τ/ε_T = 0.75 mm of elastic slip) the
-/// stuck block's base creeps by no more than the slip tolerance over the
-/// solve: the tangential multipliers take the friction load instead.
-#[test]
-fn stuck_node_creeps_within_the_slip_tolerance_whatever_the_penalty() {
-    let (model, mut contact) = friction_block(0.15 * FRICTION_Q, None);
-    contact.settings.tangential_penalty = 1e6;
-    let (sol, results) = solve_with(&model, &mut contact);
-    assert!(results.iter().all(|r| r.sticking && !r.slid));
-    let creep = model.mesh.node_sets["z-"]
-        .iter()
-        .map(|&n| sol.u[3 * n].abs())
-        .fold(0.0, f64::max);
-    let allowed = contact.settings.slip_tolerance;
-    let augmentations: usize = sol.steps.iter().map(|s| s.augmentations).sum();
-    eprintln!(
-        "creep {creep:.2e} m in {} increments ({augmentations} augmentations), τ/ε_T = 7.5e-4 m",
-        sol.steps.len()
-    );
-    assert!(augmentations > 0 && creep <= allowed, "{creep} > {allowed}");
-}
-
 /// An upper block `[0, 0.02]² × [0.01, 0.02]` (3 × 3 cells, face sets
 /// `"upper/…"`) on a lower block `[0, 0.02]² × [0, 0.01]` (4 × 4 × 2
 /// cells), neo-Hookean E = 100 kPa with Poisson ratio `nu`, no supports.
