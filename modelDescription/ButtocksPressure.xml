@@ -110,6 +110,15 @@
     <ScalarVariable name="input.tilt_range" valueReference="19" description="Largest pelvis.tilt_change the response is sampled for (0: the tilt input must stay 0)" causality="parameter" variability="fixed">
       <Real unit="rad" min="0" max="0.1" start="0.035"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.force_tolerance" valueReference="20" description="Newton convergence: out-of-balance force below this fraction of the largest force (internal or applied)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.000000000001" max="0.0001" start="0.000000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.displacement_tolerance" valueReference="21" description="Newton convergence: last correction below this fraction of the load increment's displacement" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.000000000001" max="0.0001" start="0.00000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_iterations" valueReference="22" description="Newton iterations per load increment before the increment is halved and tried again" causality="parameter" variability="fixed">
+      <Integer min="5" max="200" start="30"/>
+    </ScalarVariable>
     <ScalarVariable name="seat.acc_z" valueReference="100" description="Vertical acceleration of the seat frame (up positive); the weights act as under g + seat.acc_z" causality="input" variability="continuous">
       <Real unit="m/s2" min="-8" max="8" start="0"/>
     </ScalarVariable>
@@ -923,9 +932,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -1191,11 +1197,11 @@
       <Unknown index="287"/>
       <Unknown index="288"/>
       <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -1461,6 +1467,9 @@
       <Unknown index="287"/>
       <Unknown index="288"/>
       <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

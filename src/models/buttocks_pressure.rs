@@ -12,7 +12,8 @@ use crate::fmi2::model::{
 use crate::pressure::buttocks::{ButtocksGeometry, ButtocksParameters};
 use crate::pressure::mesh::ElementKind;
 use crate::pressure::seated::response::{PressureOutputs, ResponseRange, SeatResponse};
-use crate::pressure::seated::{Cushion, Foam, Seat, SeatedCase};
+use crate::pressure::seated::{Cushion, Foam, Seat, SeatedCase, SETTLE_SOLVER};
+use crate::pressure::solver::SolverOptions;
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
 
@@ -42,6 +43,9 @@ pub struct ButtocksPressure {
     acc_z_range_m_per_s2: f64,
     acc_z_samples: i32,
     tilt_range_rad: f64,
+    solver_force_tolerance: f64,
+    solver_displacement_tolerance: f64,
+    solver_max_iterations: i32,
     seat_acc_z: f64,
     tilt_change_rad: f64,
     /// Sampled at initialization (shared by copies of the instance state).
@@ -148,6 +152,12 @@ fn fixed_variables() -> Vec<Variable<ButtocksPressure>> {
             "Sampled accelerations on each side of rest (linear interpolation between them)", "interpolation error measured by `seatcomfort pressure-response`"),
         parameter!(19, "input.tilt_range", Fixed, "rad", [0.0, 0.1], 0.035, tilt_range_rad,
             "Largest pelvis.tilt_change the response is sampled for (0: the tilt input must stay 0)", "2 deg; thesis 5.6.3 compares 0 and 5 deg"),
+        parameter!(20, "solver.force_tolerance", Fixed, "1", [1.0e-12, 1.0e-4], SETTLE_SOLVER.force_tolerance, solver_force_tolerance,
+            "Newton convergence: out-of-balance force below this fraction of the largest force (internal or applied)", "numerical"),
+        parameter!(21, "solver.displacement_tolerance", Fixed, "1", [1.0e-12, 1.0e-4], SETTLE_SOLVER.displacement_tolerance, solver_displacement_tolerance,
+            "Newton convergence: last correction below this fraction of the load increment's displacement", "numerical"),
+        int_parameter!(22, "solver.max_iterations", [5, 200], SETTLE_SOLVER.max_iterations as i32, solver_max_iterations,
+            "Newton iterations per load increment before the increment is halved and tried again", "numerical"),
         Variable {
             name: "seat.acc_z",
             value_reference: VR_ACC_Z,
@@ -257,6 +267,12 @@ impl ButtocksPressure {
             pelvis_tilt_backward_rad: self.pelvis_tilt_rad,
             friction: self.friction,
             skin_modulus: self.skin_modulus_pa,
+            solver: SolverOptions {
+                force_tolerance: self.solver_force_tolerance,
+                displacement_tolerance: self.solver_displacement_tolerance,
+                max_iterations: self.solver_max_iterations as usize,
+                ..SETTLE_SOLVER
+            },
             ..SeatedCase::reference(seat, self.element_size_m, ElementKind::Tet4)
         }
     }
@@ -312,6 +328,9 @@ impl FmuModel for ButtocksPressure {
             acc_z_range_m_per_s2: 4.0,
             acc_z_samples: 1,
             tilt_range_rad: 0.035,
+            solver_force_tolerance: SETTLE_SOLVER.force_tolerance,
+            solver_displacement_tolerance: SETTLE_SOLVER.displacement_tolerance,
+            solver_max_iterations: SETTLE_SOLVER.max_iterations as i32,
             seat_acc_z: 0.0,
             tilt_change_rad: 0.0,
             response: None,

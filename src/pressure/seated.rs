@@ -181,6 +181,8 @@ pub struct SeatedCase {
     pub friction: f64,
     /// Young's modulus of the skin (Pa; thesis §5.2.3: 0.15 MPa).
     pub skin_modulus: f64,
+    /// Newton settings of the settle and of the continuations from it.
+    pub solver: SolverOptions,
 }
 
 /// The solved fields: model, displacements (with the rigid-body DOFs),
@@ -249,6 +251,13 @@ fn contact_settings(friction: f64) -> ContactSettings {
         ..ContactSettings::new(1e8, 5e-4)
     }
 }
+
+/// Newton settings of a settle: the solver's defaults with 30 iterations per
+/// increment (the first increments bring the body into contact).
+pub const SETTLE_SOLVER: SolverOptions = SolverOptions {
+    max_iterations: 30,
+    ..SolverOptions::DEFAULT
+};
 
 /// Initial overlap of the seat with the lowest skin nodes (m): a few nodes
 /// in contact from the start give the free-floating body a vertical support
@@ -349,6 +358,7 @@ impl SeatedCase {
             pelvis_tilt_backward_rad: 0.0,
             friction: FRICTION,
             skin_modulus: SKIN.0,
+            solver: SETTLE_SOLVER,
         }
     }
 
@@ -429,10 +439,7 @@ impl SeatedCase {
     /// Lets the occupant settle under gravity (load factor 1).
     pub fn settle(&self) -> Result<Settled, SolveError> {
         let (model, mut contact) = self.build();
-        let mut solver = NewtonSolver::new(SolverOptions {
-            max_iterations: 30,
-            ..Default::default()
-        });
+        let mut solver = NewtonSolver::new(self.solver);
         let sol = solver.solve(&model, &mut [&mut contact])?;
         Ok(Settled {
             case: self.clone(),

@@ -40,7 +40,7 @@ use std::fmt;
 const ROUND_OFF: f64 = 1e-12;
 
 /// Solver settings (load factor and tolerances are dimensionless).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
     /// First load increment `Δλ`.
     pub initial_step: f64,
@@ -66,21 +66,25 @@ pub struct SolverOptions {
     pub max_augmentations: usize,
 }
 
+impl SolverOptions {
+    pub const DEFAULT: Self = Self {
+        initial_step: 0.25,
+        min_step: 1e-4,
+        max_step: 1.0,
+        max_iterations: 25,
+        easy_iterations: 6,
+        growth: 1.5,
+        cutback: 0.5,
+        force_tolerance: 1e-9,
+        displacement_tolerance: 1e-8,
+        line_search_halvings: 6,
+        max_augmentations: 20,
+    };
+}
+
 impl Default for SolverOptions {
     fn default() -> Self {
-        Self {
-            initial_step: 0.25,
-            min_step: 1e-4,
-            max_step: 1.0,
-            max_iterations: 25,
-            easy_iterations: 6,
-            growth: 1.5,
-            cutback: 0.5,
-            force_tolerance: 1e-9,
-            displacement_tolerance: 1e-8,
-            line_search_halvings: 6,
-            max_augmentations: 20,
-        }
+        Self::DEFAULT
     }
 }
 

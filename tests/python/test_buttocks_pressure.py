@@ -110,3 +110,17 @@ def test_a_model_that_does_not_settle_ends_initialization_with_the_reason(fmu):
         slave.exitInitializationMode()
     assert any("does not settle" in m and "singular tangent" in m for m in messages), messages
     slave.freeInstance()
+
+
+def test_looser_solver_tolerances_reach_the_solver_and_keep_the_pressures(fmu):
+    """The solver.* parameters reach the Newton solver: with a force tolerance
+    of 1e-6 (default 1e-9) the rigid-surface case settles along other load
+    steps to a state that differs from the default one (largest sensor
+    pressure by 0.4 %, the rest by round-off), by under 1 % everywhere."""
+    default = settled(fmu, RIGID)
+    loose = settled(fmu, RIGID, **{"solver.force_tolerance": 1e-6, "solver.displacement_tolerance": 1e-5})
+    differences = {name: abs(loose[name] / default[name] - 1.0)
+                   for name in ("pressure.max", "pressure.mean", "contact.area", "seat.force_z")}
+    print({name: f"{d:.1e}" for name, d in differences.items()})
+    assert any(d > 0.0 for d in differences.values())
+    assert all(d < 0.01 for d in differences.values())
