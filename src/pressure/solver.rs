@@ -138,12 +138,33 @@ pub enum SolveError {
     Load(AssemblyError),
 }
 
+impl fmt::Display for IncrementFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Element(e) => write!(f, "an element could not be evaluated ({e})"),
+            Self::NotFinite => write!(f, "the residual became NaN or infinite"),
+            Self::LinearSolve(e) => write!(f, "the linear solve failed: {e}"),
+            Self::Diverged { residual } => {
+                write!(f, "Newton diverged (residual {residual:.3e} N)")
+            }
+            Self::TooManyIterations { residual } => write!(
+                f,
+                "no Newton convergence within the iteration limit (residual {residual:.3e} N)"
+            ),
+            Self::GapTolerance => write!(
+                f,
+                "the contact gap tolerance was still exceeded after the allowed augmentations"
+            ),
+        }
+    }
+}
+
 impl fmt::Display for SolveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::StepTooSmall { lambda, last_failure } => write!(
                 f,
-                "no convergence beyond {lambda} of the load path: last increment failed with {last_failure:?}"
+                "no convergence beyond {lambda} of the load path: the last increment failed: {last_failure}"
             ),
             Self::Load(e) => write!(f, "external load: {e}"),
         }

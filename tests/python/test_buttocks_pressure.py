@@ -124,3 +124,19 @@ def test_looser_solver_tolerances_reach_the_solver_and_keep_the_pressures(fmu):
     print({name: f"{d:.1e}" for name, d in differences.items()})
     assert any(d > 0.0 for d in differences.values())
     assert all(d < 0.01 for d in differences.values())
+
+
+def test_too_few_newton_iterations_end_initialization_with_the_reason(fmu):
+    """solver.max_iterations = 5 is too few for the first contact increments
+    on the rigid surface: the solver halves the increment down to its
+    smallest step and initialization ends in fmi2Error naming the failure,
+    within seconds."""
+    slave, vr, messages = logged_slave(fmu, "ButtocksPressure")
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setInteger([vr["seat.cushion.material"], vr["solver.max_iterations"]], [RIGID, 5])
+    slave.setReal([vr["input.acc_z_range"], vr["input.tilt_range"]], [0.0, 0.0])
+    with pytest.raises(FMICallException):
+        slave.exitInitializationMode()
+    assert any("does not settle" in m and "iteration limit" in m for m in messages), messages
+    slave.freeInstance()
