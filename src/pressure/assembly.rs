@@ -1,6 +1,6 @@
 //! Global assembly of a solid model: internal force and sparse tangent over
 //! all elements with per-region material sections, consistent gravity and
-//! nodal loads, and Dirichlet constraints by row/column elimination.
+//! nodal loads, and the Dirichlet and held DOFs the Newton corrections leave out.
 //!
 //! The residual at load factor `λ` is `r(u) = f_int(u) − λ f_ext`; a contact
 //! interface adds its own force and tangent on top (see `super::contact`).
@@ -280,9 +280,9 @@ fn scatter<const D: usize>(
     }
 }
 
-/// Prescribed DOFs of a model: eliminated from the linear systems by zeroing
-/// their rows and columns (keeping the diagonal), which keeps a symmetric
-/// positive definite tangent so.
+/// Prescribed and held DOFs of a model. The Newton corrections leave them
+/// out (the linear solves are over the free DOFs); a prescribed value not
+/// yet reached enters the right-hand side as `−K_fp Δu_p` instead.
 pub struct Constraints {
     fixed: Vec<bool>,
     /// `(dof, value at λ = 1)`, last definition of a DOF wins.
@@ -310,6 +310,11 @@ impl Constraints {
         self.fixed[dof]
     }
 
+    /// Whether each DOF is fixed.
+    pub fn fixed(&self) -> &[bool] {
+        &self.fixed
+    }
+
     /// Prescribed values at `lambda` minus `u` on the fixed DOFs, 0 elsewhere,
     /// into `d`; `true` if some fixed DOF is not at its value.
     pub fn remaining(&self, lambda: f64, u: &[f64], d: &mut [f64]) -> bool {
@@ -320,26 +325,4 @@ impl Constraints {
         d.iter().any(|&x| x != 0.0)
     }
 
-    /// Zeroes the fixed entries of a DOF vector.
-    pub fn zero_fixed(&self, r: &mut [f64]) {
-        for (v, &f) in r.iter_mut().zip(&self.fixed) {
-            if f {
-                *v = 0.0;
-            }
-        }
-    }
-
-    /// Zeroes fixed rows and columns of `k`; the diagonal keeps its value
-    /// (1 if not positive) so the matrix scale is unchanged.
-    pub fn eliminate(&self, k: &mut SparseMatrix) {
-        k.for_each_mut(|row, col, v| {
-            if row == col && self.fixed[row] {
-                if *v <= 0.0 {
-                    *v = 1.0;
-                }
-            } else if self.fixed[row] || self.fixed[col] {
-                *v = 0.0;
-            }
-        });
-    }
 }

@@ -327,8 +327,8 @@ fn add_entry(k: &mut SparseMatrix, row: usize, col: usize, value: f64) {
 
 /// `K ← Tᵀ K T` on the slave rows/columns: slave–free entries go to the
 /// body rows/columns (`G_aᵀ K_af`, `K_fa G_a`), slave–slave entries into the
-/// dense body–body blocks (`G_aᵀ K_ab G_b`). Slave entries stay; the solver
-/// eliminates them as held DOFs.
+/// dense body–body blocks (`G_aᵀ K_ab G_b`). Slave entries stay; the linear
+/// solves leave them out as held DOFs.
 fn transform_tangent(
     k: &mut SparseMatrix,
     n: usize,

@@ -456,19 +456,19 @@ impl NewtonSolver {
                 first_norm = free_norm(&work.residual, &work.constraints).max(first_norm);
             }
             let unsymmetric = work.split_symmetric_part(u, motion);
-            work.constraints.eliminate(&mut work.tangent);
-            if unsymmetric {
-                work.constraints.eliminate(&mut work.symmetric_part);
-            }
             delta
                 .iter_mut()
                 .zip(&work.residual)
                 .for_each(|(x, r)| *x = -r);
-            work.constraints.zero_fixed(&mut delta);
             let preconditioner = unsymmetric.then_some(&work.symmetric_part);
             let used = self
                 .linear
-                .solve(&work.tangent, preconditioner, &mut delta)
+                .solve(
+                    &work.tangent,
+                    preconditioner,
+                    work.constraints.fixed(),
+                    &mut delta,
+                )
                 .map_err(IncrementFailure::LinearSolve)?;
             work.lu_solves += usize::from(used == Factorization::Lu);
             work.unsymmetric_solves += usize::from(unsymmetric);

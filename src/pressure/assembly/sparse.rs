@@ -42,6 +42,41 @@ impl SparseMatrix {
         Self { symbolic, values }
     }
 
+    /// The pattern of the rows and columns `keep` selects, renumbered in
+    /// their order, and for each of its stored entries the storage index of
+    /// that entry here (for [`Self::gather_values`]).
+    pub fn principal_submatrix(&self, keep: &[bool]) -> (SparseMatrix, Vec<usize>) {
+        let mut renumbered = vec![usize::MAX; self.dim()];
+        let kept: Vec<usize> = (0..self.dim()).filter(|&d| keep[d]).collect();
+        kept.iter()
+            .enumerate()
+            .for_each(|(new, &old)| renumbered[old] = new);
+        let (mut col_ptrs, mut row_indices, mut positions) = (vec![0], Vec::new(), Vec::new());
+        for &col in &kept {
+            for p in self.symbolic.col_range(col) {
+                let row = self.symbolic.row_indices()[p];
+                if keep[row] {
+                    row_indices.push(renumbered[row]);
+                    positions.push(p);
+                }
+            }
+            col_ptrs.push(row_indices.len());
+        }
+        let n = kept.len();
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptrs, None, row_indices);
+        let values = vec![0.0; positions.len()];
+        (Self { symbolic, values }, positions)
+    }
+
+    /// Takes the values of the matrix `from` this one is a submatrix of, at
+    /// the storage `positions` [`Self::principal_submatrix`] gave.
+    pub fn gather_values(&mut self, from: &SparseMatrix, positions: &[usize]) {
+        self.values
+            .iter_mut()
+            .zip(positions)
+            .for_each(|(v, &p)| *v = from.values[p]);
+    }
+
     /// Number of rows (= columns).
     pub fn dim(&self) -> usize {
         self.symbolic.nrows()

@@ -1,6 +1,6 @@
 //! Assembly tests: global tangent against central differences of the global
 //! internal force (two regions, both element types), consistent gravity
-//! total, constraint elimination.
+//! total, the free-DOF block of a constrained tangent.
 
 use super::*;
 use crate::pressure::material::{CompressibleMooneyRivlin, Hyperfoam};
@@ -95,7 +95,7 @@ fn gravity_load_totals_the_weight() {
 }
 
 #[test]
-fn constraints_eliminate_rows_and_columns() {
+fn the_free_block_leaves_out_the_fixed_rows_and_columns() {
     let mut model = two_layer_block(ElementKind::Tet4);
     model.prescribe("z-", 2, -1e-3);
     let c = Constraints::new(model.dof_count(), &model.dirichlet);
@@ -104,19 +104,21 @@ fn constraints_eliminate_rows_and_columns() {
     model
         .internal_force(&vec![0.0; model.dof_count()], &mut f, Some(&mut k))
         .unwrap();
-    let before = k.clone();
-    c.eliminate(&mut k);
-    let fixed = 3 * model.mesh.node_sets["z-"][0] + 2;
-    let free = 3 * model.mesh.node_sets["z+"][0] + 2;
-    assert_eq!(k.get(fixed, fixed), before.get(fixed, fixed));
-    assert!(before.get(fixed, fixed) > 0.0);
-    for d in 0..model.dof_count() {
-        if d != fixed {
-            assert_eq!(k.get(fixed, d), 0.0);
-            assert_eq!(k.get(d, fixed), 0.0);
+    let free: Vec<bool> = c.fixed().iter().map(|f| !f).collect();
+    let (mut block, positions) = k.principal_submatrix(&free);
+    block.gather_values(&k, &positions);
+    let dofs: Vec<usize> = (0..model.dof_count()).filter(|&d| free[d]).collect();
+    assert_eq!(
+        block.dim(),
+        model.dof_count() - model.mesh.node_sets["z-"].len()
+    );
+    for (i, &row) in dofs.iter().enumerate() {
+        for (j, &col) in dofs.iter().enumerate() {
+            assert_eq!(block.get(i, j), k.get(row, col));
         }
     }
-    assert_eq!(k.get(free, free), before.get(free, free));
+    let fixed = 3 * model.mesh.node_sets["z-"][0] + 2;
+    let free = 3 * model.mesh.node_sets["z+"][0] + 2;
     let mut d = vec![0.0; model.dof_count()];
     let u = vec![0.0; model.dof_count()];
     assert!(c.remaining(0.5, &u, &mut d));

@@ -1,15 +1,20 @@
-//! Sparse direct solve of the Newton system with faer. The tangent `K` is
-//! indefinite (contact and rigid-load terms) and, while nodes slide with
-//! friction, unsymmetric. Its symmetric approximation `K_s` — `K` itself,
-//! or `K` less the sliding friction's dependence on the pressure — is
-//! factored as `L D Lᵀ` (supernodal, AMD ordering, no pivoting), and GMRES
-//! on `K`, preconditioned by that factor, gives the Newton step. LU of `K`
-//! is the fallback when GMRES does not converge (a broken-down pivot). Its
-//! cost is the reason: faer's LU orders columns for `KᵀK` (COLAMD) and
-//! takes ≈ 1 s on the 25 mm seated model (14 826 DOF), the symmetric
-//! factorization on AMD's ordering 0.14 s. Symbolic factorizations depend
-//! only on the pattern, so each is computed once and reused by every
-//! iteration and load step.
+//! Sparse direct solve of the Newton system with faer, on the block of the
+//! free DOFs: the fixed DOFs (prescribed values, rigid-body slaves) take no
+//! correction, and leaving their rows and columns out of the factored
+//! pattern saves the fill their structural couplings would cost. On the
+//! 20 mm seated model that block has 15 178 of 19 068 DOFs, and its
+//! `L D Lᵀ` 5.9 instead of 8.9 million entries (0.13 s instead of 0.23 s).
+//!
+//! The tangent `K` is indefinite (contact and rigid-load terms) and, while
+//! nodes slide with friction, unsymmetric. Its symmetric approximation
+//! `K_s` — `K` itself, or `K` less the sliding friction's dependence on the
+//! pressure — is factored as `L D Lᵀ` (supernodal, AMD ordering, no
+//! pivoting), and GMRES on `K`, preconditioned by that factor, gives the
+//! Newton step. LU of `K` is the fallback when GMRES does not converge (a
+//! broken-down pivot). Its cost is the reason: faer's LU orders columns for
+//! `KᵀK` (COLAMD) and takes several times the symmetric factorization.
+//! Symbolic factorizations depend only on the pattern, so each is computed
+//! once and reused by every iteration and load step.
 
 use super::SolveCost;
 use crate::pressure::assembly::SparseMatrix;
@@ -38,10 +43,22 @@ const KRYLOV_TOLERANCE: f64 = 1e-6;
 
 #[derive(Default)]
 pub struct LinearSolver {
+    free: Option<FreeBlock>,
     symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
     /// Factorizations and Krylov iterations since the caller last reset it.
     pub cost: SolveCost,
+}
+
+/// The free DOFs' principal submatrices of `K` and `K_s`, with where their
+/// entries are stored in the full matrices.
+struct FreeBlock {
+    fixed: Vec<bool>,
+    /// Full index of each free DOF.
+    dofs: Vec<usize>,
+    positions: Vec<usize>,
+    k: SparseMatrix,
+    symmetric_part: SparseMatrix,
 }
 
 /// The symbolic `L D Lᵀ` of a pattern and the buffers of its numeric
@@ -53,11 +70,37 @@ struct SymmetricPart {
 }
 
 impl LinearSolver {
-    /// Solves `k x = b` in place of `b`; `symmetric_part` is the symmetric
-    /// approximation of an unsymmetric `k` (`None`: `k` is symmetric). Only
-    /// the lower triangle of the factored matrix is read. A non-finite
-    /// result is an error.
+    /// Solves `K_ff x_f = b_f` over the DOFs not `fixed`, in place of `b`,
+    /// and sets `x = 0` on the fixed DOFs; `symmetric_part` is the
+    /// symmetric approximation of an unsymmetric `k` (`None`: `k` is
+    /// symmetric). Only the lower triangle of the factored matrix is read.
+    /// A non-finite result is an error.
     pub fn solve(
+        &mut self,
+        k: &SparseMatrix,
+        symmetric_part: Option<&SparseMatrix>,
+        fixed: &[bool],
+        b: &mut [f64],
+    ) -> Result<Factorization, String> {
+        if self.free.as_ref().map_or(true, |f| f.fixed != fixed) {
+            self.free = Some(FreeBlock::new(k, fixed));
+            (self.symmetric, self.lu) = (None, None);
+        }
+        let mut free = self.free.take().expect("set above");
+        free.k.gather_values(k, &free.positions);
+        if let Some(s) = symmetric_part {
+            free.symmetric_part.gather_values(s, &free.positions);
+        }
+        let symmetric_part = symmetric_part.map(|_| &free.symmetric_part);
+        let mut x: Vec<f64> = free.dofs.iter().map(|&d| b[d]).collect();
+        let solved = self.solve_block(&free.k, symmetric_part, &mut x);
+        b.fill(0.0);
+        free.dofs.iter().zip(&x).for_each(|(&d, &v)| b[d] = v);
+        self.free = Some(free);
+        solved
+    }
+
+    fn solve_block(
         &mut self,
         k: &SparseMatrix,
         symmetric_part: Option<&SparseMatrix>,
@@ -131,6 +174,20 @@ impl LinearSolver {
             }
             Ok(Err(e)) => Err(format!("LU: {e:?}")),
             Err(_) => Err("LU: zero pivot (singular tangent)".to_owned()),
+        }
+    }
+}
+
+impl FreeBlock {
+    fn new(k: &SparseMatrix, fixed: &[bool]) -> Self {
+        let free: Vec<bool> = fixed.iter().map(|f| !f).collect();
+        let (block, positions) = k.principal_submatrix(&free);
+        Self {
+            fixed: fixed.to_vec(),
+            dofs: (0..fixed.len()).filter(|&d| free[d]).collect(),
+            positions,
+            symmetric_part: block.clone(),
+            k: block,
         }
     }
 }
@@ -286,6 +343,33 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
+    /// Fixed DOFs coupled to free ones: the solve is the free block's,
+    /// with no correction on the fixed DOFs, and a changed fixed set
+    /// gives the new set's block.
+    #[test]
+    fn fixed_dofs_take_no_correction() {
+        let k = matrix(|p, q| {
+            if p == q {
+                4.0 + p as f64
+            } else {
+                1.0 / (1.0 + p as f64 + q as f64)
+            }
+        });
+        let b: Vec<f64> = (0..6).map(|i| 1.0 + i as f64).collect();
+        let mut solver = LinearSolver::default();
+        for fixed_dof in [1, 4] {
+            let fixed: Vec<bool> = (0..6).map(|d| d == fixed_dof).collect();
+            let mut x = b.clone();
+            solver.solve(&k, None, &fixed, &mut x).unwrap();
+            assert_eq!(x[fixed_dof], 0.0);
+            let mut kx = vec![0.0; 6];
+            k.mul_vec(&x, &mut kx);
+            for d in (0..6).filter(|&d| d != fixed_dof) {
+                assert!((kx[d] - b[d]).abs() < 1e-12, "{fixed_dof} {d}");
+            }
+        }
+    }
+
     /// SPD, symmetric indefinite and unsymmetric (preconditioned by its
     /// symmetric terms) → `L D Lᵀ` with GMRES; GMRES too slow → LU;
     /// singular → error, never a NaN increment.
@@ -308,7 +392,7 @@ mod tests {
             let preconditioner = (skew != 0.0).then_some(&symmetric_part);
             let mut x = b.clone();
             let used = LinearSolver::default()
-                .solve(&k, preconditioner, &mut x)
+                .solve(&k, preconditioner, &[false; 6], &mut x)
                 .unwrap();
             assert_eq!(used, Factorization::SymmetricPart);
             assert!(residual(&k, &x, &b) < 1e-9, "{diag3} {skew}");
@@ -323,13 +407,15 @@ mod tests {
         let b60: Vec<f64> = (0..60).map(|i| 1.0 + i as f64).collect();
         let mut x = b60.clone();
         let zero = dense(20, |_, _| 0.0);
-        let used = LinearSolver::default().solve(&skew, Some(&zero), &mut x).unwrap();
+        let used = LinearSolver::default()
+            .solve(&skew, Some(&zero), &[false; 60], &mut x)
+            .unwrap();
         assert_eq!(used, Factorization::Lu);
         assert!(residual(&skew, &x, &b60) < 1e-9);
         let singular = matrix(|p, q| if p == q && p != 2 { 1.0 } else { 0.0 });
         let mut x = b.clone();
         assert!(LinearSolver::default()
-            .solve(&singular, None, &mut x)
+            .solve(&singular, None, &[false; 6], &mut x)
             .is_err());
     }
 }
