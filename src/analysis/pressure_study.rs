@@ -5,6 +5,7 @@
 //! ×0.5; six metrics as % of the reference, next to the thesis's.
 
 use crate::importer::Fmu;
+use crate::models::buttocks_pressure::MATERIAL_SEAT_FOAM;
 use crate::pressure::seated::SENSORS;
 
 /// Thesis metric key (thesis-targets.json) and the FMU output it reads.
@@ -20,9 +21,9 @@ pub const METRICS: [(&str, &str); 6] = [
 /// The reference seat's foam: thesis §6.3.1 gives it the foam of the
 /// Chapter 5 validation (Fig. 5.2, a measured foam curve), not the linear
 /// `E = 0.2 MPa` of the Chapter 5 parameter study; ours is the FMU's
-/// `seat_foam` (`seat.cushion.material` = 3), a flexible PU foam with a
-/// buckling plateau. Parameters given to [`table_6_3`] come after it.
-pub const REFERENCE_FOAM: (&str, f64) = ("seat.cushion.material", 3.0);
+/// `seat_foam`, a flexible PU foam with a buckling plateau. Parameters
+/// given to [`table_6_3`] come after it.
+pub const REFERENCE_FOAM: (&str, f64) = ("seat.cushion.material", MATERIAL_SEAT_FOAM as f64);
 
 /// A variant: its Table 6.3 label, the FMU parameters it changes and the
 /// thesis's six metrics in % of its reference, in [`METRICS`] order.

@@ -64,7 +64,8 @@ const ANTHROPOMETRY: [f64; 4] = {
 
 const MATERIAL_RIGID: i32 = 1;
 const MATERIAL_THESIS_SOFT: i32 = 2;
-const MATERIAL_SEAT_FOAM: i32 = 3;
+/// `seat.cushion.material` of the flexible PU seat foam.
+pub const MATERIAL_SEAT_FOAM: i32 = 3;
 
 static CUSHION_MATERIAL: EnumerationType = EnumerationType {
     name: "CushionMaterial",
