@@ -608,6 +608,10 @@ fn bench_fe(size: f64, repeats: usize) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
+    // Piped into `head` and the like, the CLI ends quietly like other Unix
+    // tools instead of panicking on the closed pipe (Rust ignores SIGPIPE).
+    // SAFETY: restoring a default signal disposition before any thread starts.
+    unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("export") => {
