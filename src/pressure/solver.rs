@@ -50,8 +50,14 @@ const REPAIR_PASSES: usize = 4;
 /// Solver settings (load factor and tolerances are dimensionless).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
-    /// First load increment `Δλ`.
+    /// First load increment `Δλ` from the unloaded state.
     pub initial_step: f64,
+    /// First increment of a continuation from a loaded equilibrium
+    /// ([`NewtonSolver::continue_from`] from another state than
+    /// [`LoadState::UNLOADED`]): the contacts and their friction are
+    /// established there, so a whole moderate path usually converges as one
+    /// increment, and one that does not is cut back like any other.
+    pub continuation_step: f64,
     /// Smallest increment before giving up.
     pub min_step: f64,
     /// Largest increment.
@@ -77,6 +83,7 @@ pub struct SolverOptions {
 impl SolverOptions {
     pub const DEFAULT: Self = Self {
         initial_step: 0.25,
+        continuation_step: 1.0,
         min_step: 1e-4,
         max_step: 1.0,
         max_iterations: 25,
@@ -319,7 +326,12 @@ impl NewtonSolver {
         };
         self.linear.cost = SolveCost::default();
         let mut u = u0.to_vec();
-        let (mut lambda, mut step) = (0.0, self.options.initial_step.min(self.options.max_step));
+        let first_step = if from == LoadState::UNLOADED {
+            self.options.initial_step
+        } else {
+            self.options.continuation_step
+        };
+        let (mut lambda, mut step) = (0.0, first_step.min(self.options.max_step));
         let (mut steps, mut cutbacks) = (Vec::new(), 0);
         // The last increment converged on the pairing of its start; while
         // committing it pairs a loaded slave anew, the full load is solved
