@@ -345,7 +345,8 @@ mod tests {
 
     /// Fixed DOFs coupled to free ones: the solve is the free block's,
     /// with no correction on the fixed DOFs, and a changed fixed set
-    /// gives the new set's block.
+    /// gives the new set's block; with every DOF fixed (an empty block)
+    /// the correction is zero.
     #[test]
     fn fixed_dofs_take_no_correction() {
         let k = matrix(|p, q| {
@@ -368,6 +369,9 @@ mod tests {
                 assert!((kx[d] - b[d]).abs() < 1e-12, "{fixed_dof} {d}");
             }
         }
+        let mut x = b.clone();
+        solver.solve(&k, None, &[true; 6], &mut x).unwrap();
+        assert_eq!(x, [0.0; 6]);
     }
 
     /// SPD, symmetric indefinite and unsymmetric (preconditioned by its
