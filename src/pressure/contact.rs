@@ -35,7 +35,8 @@ pub trait ContactInterface {
 
     /// Subtracts from `tangent` the unsymmetric part of what
     /// [`Self::add_force_and_tangent`] adds at `u` (the friction of sliding
-    /// nodes following their pressure), leaving a symmetric approximation
+    /// nodes following their pressure, and turning with a deformable
+    /// master's tangent plane), leaving a symmetric approximation
     /// for the preconditioner; `false` if there was none.
     fn remove_unsymmetric_tangent(
         &self,

@@ -38,7 +38,7 @@
 //!   contact force, contact nodes and displacement field compared;
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
 //!   prescribed-displacement predictor, faer sparse `L D Lᵀ` of the
-//!   tangent without the sliding friction's unsymmetric coupling
+//!   tangent without the friction's unsymmetric couplings
 //!   preconditioning GMRES (LU as the fallback;
 //!   symbolic factorizations reused),
 //!   residual line search, adaptive load stepping and a

@@ -202,7 +202,7 @@ pub struct StepReport {
     /// Newton iterations, summed over augmentation passes.
     pub iterations: usize,
     pub augmentations: usize,
-    /// Solves with an unsymmetric tangent (sliding friction).
+    /// Solves with an unsymmetric tangent (friction).
     pub unsymmetric_solves: usize,
     /// Solves that fell back to LU.
     pub lu_solves: usize,

@@ -19,10 +19,10 @@
 //! sharing a node with it, all in the sparsity pattern from the start).
 //! Sliding further than that ring is not followed.
 //!
-//! Tangent: the normal part is exact (gap Hessian included); the friction
-//! part is exact for a rigid plane and, for a deformable master, omits the
-//! rotation of the tangent plane and the drift of the projection point
-//! within an increment (both of the order of the slip).
+//! Tangent: exact, the gap Hessian included; the friction part follows the
+//! tangent plane as a deformable master turns. The slip is measured at the
+//! committed projection `ξ` (a material point of the master), so the drift
+//! of the current projection within an increment does not enter.
 
 use super::gap::triangle_gap;
 use super::ContactInterface;
@@ -194,7 +194,9 @@ struct Response {
     force: SVector<f64, 12>,
     tangent: SMatrix<f64, 12, 12>,
     /// The unsymmetric part of `tangent`: a sliding node's friction
-    /// following its pressure, `μ m ⊗ ∂p/∂x` (zero while sticking).
+    /// following its pressure, `μ m ⊗ ∂p/∂x`, and the friction's turning
+    /// with a deformable master's tangent plane (zero for a sticking node
+    /// on a rigid plane).
     unsymmetric: SMatrix<f64, 12, 12>,
     pressure: f64,
     shear: Vector3<f64>,
@@ -359,21 +361,30 @@ impl NodeToSurface {
         if set.friction > 0.0 {
             let n = pair.normal;
             let p = Matrix3::identity() - n * n.transpose();
-            let slip = p * (pair.relative - s.anchor);
-            let trial = p * s.traction - slip * set.tangential_penalty;
+            // trial = P w, w = t_committed − ε_T (relative − anchor): the
+            // elastic predictor in the current tangent plane.
+            let w = s.traction - (pair.relative - s.anchor) * set.tangential_penalty;
+            let trial = p * w;
             let limit = set.friction * pressure;
-            let d_slip = p * pair.t_op; // ∂(Δs)/∂x
-            let d_traction: SMatrix<f64, 3, 12> = if trial.norm() <= limit {
+            // ∂trial/∂x: the relative motion, and the turning of the tangent
+            // plane with a deformable master (∂n/∂x = rows 0–2 of the gap
+            // Hessian), which acts on w's normal part (the penetration) too.
+            let d_normal = pair.hess.fixed_rows::<3>(0);
+            let d_trial_motion = -p * pair.t_op * set.tangential_penalty;
+            let d_trial_turning = -(d_normal * n.dot(&w) + n * (w.transpose() * d_normal));
+            let (d_traction, d_traction_turning) = if trial.norm() <= limit {
                 shear = trial;
-                -d_slip * set.tangential_penalty
+                (d_trial_motion, d_trial_turning)
             } else {
                 sticking = false;
                 let m = trial / trial.norm();
                 shear = m * limit;
                 let d_pressure = -pair.grad.transpose() * set.penalty;
                 unsymmetric = -pair.t_op.transpose() * (m * d_pressure * set.friction) * area;
-                -(p - m * m.transpose()) * d_slip * (limit * set.tangential_penalty / trial.norm())
+                let onto_cone = (Matrix3::identity() - m * m.transpose()) * (limit / trial.norm());
+                (onto_cone * d_trial_motion, onto_cone * d_trial_turning)
             };
+            unsymmetric -= pair.t_op.transpose() * d_traction_turning * area;
             force -= pair.t_op.transpose() * shear * area;
             tangent += unsymmetric - pair.t_op.transpose() * d_traction * area;
         }
@@ -525,7 +536,11 @@ impl ContactInterface for NodeToSurface {
             return false;
         }
         let mut removed = false;
-        for (_, pair, r) in self.active(x0, u, lambda).filter(|(_, _, r)| !r.sticking) {
+        let unsymmetric = |r: &Response| r.unsymmetric.iter().any(|&v| v != 0.0);
+        for (_, pair, r) in self
+            .active(x0, u, lambda)
+            .filter(|(_, _, r)| unsymmetric(r))
+        {
             tangent.add_node_block(&pair.nodes[..pair.count], |p, q| -r.unsymmetric[(p, q)]);
             removed = true;
         }

@@ -119,6 +119,28 @@ fn contact_tangents_match_central_differences() {
     }
     let e = tangent_error(&surface, &mesh.nodes, &u, &mut rng);
     assert!(e < 1e-6, "surface master: {e:e}");
+    // Deformable master with friction, in stick and in slip: the tangent
+    // plane turns with the master (its normal's derivative in the gap
+    // Hessian), which the friction tangent must follow.
+    let rough = NodeToSurface::new(
+        &mesh,
+        &mesh.face_sets["upper/z-"],
+        Master::surface(&mesh, &mesh.face_sets["z+"]),
+        ContactSettings::new(1e9, 1e-6),
+    );
+    for (slide, sticking) in [(1e-6, true), (1e-4, false)] {
+        let mut u = u.clone();
+        for &n in &mesh.node_sets["upper/z-"] {
+            u[3 * n] += slide * (1.0 + 0.1 * rng.uniform());
+            u[3 * n + 1] += 0.3 * slide * rng.uniform();
+        }
+        let states = rough.results(&mesh.nodes, &u, 1.0);
+        assert!(states
+            .iter()
+            .all(|s| s.sticking == sticking && s.pressure > 0.0));
+        let e = tangent_error(&rough, &mesh.nodes, &u, &mut rng);
+        assert!(e < 1e-6, "surface master, sticking {sticking}: {e:e}");
+    }
     // Rigid plane with friction, in stick (small slide) and slip (large slide).
     let plane = Master::RigidPlane {
         point: Vector3::new(0.0, 0.0, 0.0101),

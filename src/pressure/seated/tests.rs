@@ -144,7 +144,7 @@ fn rigid_plane_with_tissue(factor: f64) -> SeatedResult {
 
 /// Thesis Fig. 5.7 (reference model, soft vs rigid seat): on the soft
 /// cushion the maximum (sensor) pressure drops (to 39 % in the thesis; the
-/// 25–60 % target is not met here: 80.8 %), the mean pressure to 65–95 % (80 %),
+/// 25–60 % target is not met here: 80.9 %), the mean pressure to 65–95 % (80 %),
 /// the contact area grows to 110–140 % (123 %) and the maximum shear
 /// drops (19.5 → 6.3 kPa). About 2 min.
 #[test]

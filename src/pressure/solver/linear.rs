@@ -5,10 +5,10 @@
 //! 20 mm seated model that block has 15 178 of 19 068 DOFs, and its
 //! `L D Lᵀ` 5.9 instead of 8.9 million entries (0.13 s instead of 0.23 s).
 //!
-//! The tangent `K` is indefinite (contact and rigid-load terms) and, while
-//! nodes slide with friction, unsymmetric. Its symmetric approximation
-//! `K_s` — `K` itself, or `K` less the sliding friction's dependence on the
-//! pressure — is factored as `L D Lᵀ` (supernodal, AMD ordering, no
+//! The tangent `K` is indefinite (contact and rigid-load terms) and, with
+//! friction, unsymmetric (sliding nodes, a deformable master's turning
+//! tangent plane). Its symmetric approximation `K_s` — `K` itself, or `K`
+//! less those couplings — is factored as `L D Lᵀ` (supernodal, AMD ordering, no
 //! pivoting), and GMRES on `K`, preconditioned by that factor, gives the
 //! Newton step. LU of `K` is the fallback when GMRES does not converge (a
 //! broken-down pivot). Its cost is the reason: faer's LU orders columns for
