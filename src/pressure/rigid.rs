@@ -335,29 +335,45 @@ fn transform_tangent(
     jacobians: &[Option<(usize, PointJacobian)>],
     coupled: &mut BTreeMap<(usize, usize), Matrix6>,
 ) {
+    let is_slave: Vec<bool> = (0..k.dim())
+        .map(|dof| dof < 3 * n && jacobians[dof / 3].is_some())
+        .collect();
     let slave = |dof: usize| {
-        (dof < 3 * n)
+        is_slave[dof]
             .then(|| jacobians[dof / 3].as_ref())
             .flatten()
             .map(|(b, g)| (*b, g.row(dof % 3).transpose()))
     };
-    let mut adds = Vec::new();
+    // (body, free DOF, G row · K entry): to the body's rows of a free
+    // column, and to the body's columns of a free row.
+    let (mut to_rows, mut to_columns) = (Vec::new(), Vec::new());
     k.for_each_mut(|row, col, v| {
+        if !(is_slave[row] || is_slave[col]) {
+            return;
+        }
         let value = *v;
         match (slave(row), slave(col)) {
             (None, None) => {}
-            (Some((b, g)), None) => {
-                adds.extend((0..6).map(|i| (RigidBodies::dof(n, b, i), col, g[i] * value)))
-            }
-            (None, Some((b, g))) => {
-                adds.extend((0..6).map(|j| (row, RigidBodies::dof(n, b, j), g[j] * value)))
-            }
+            (Some((b, g)), None) => to_rows.push((b, col, g * value)),
+            (None, Some((b, g))) => to_columns.push((b, row, g * value)),
             (Some((a, ga)), Some((b, gb))) => {
                 *coupled.entry((a, b)).or_default() += ga * gb.transpose() * value;
             }
         }
     });
-    for (row, col, value) in adds {
-        add_entry(k, row, col, value);
+    let position = |k: &SparseMatrix, row: usize, col: usize| {
+        k.position(row, col)
+            .expect("rigid-body coupling outside the sparsity pattern")
+    };
+    // A body's six DOFs (its two pseudo-nodes, always coupled together) are
+    // consecutive rows of each column and columns of one pattern.
+    for (b, col, values) in to_rows {
+        let first = position(k, RigidBodies::dof(n, b, 0), col);
+        (0..6).for_each(|i| k.add_at(first + i, values[i]));
+    }
+    for (b, row, values) in to_columns {
+        let body = RigidBodies::dof(n, b, 0);
+        let (first, length) = (position(k, row, body), k.column_length(body));
+        (0..6).for_each(|j| k.add_at(first + j * length, values[j]));
     }
 }

@@ -98,6 +98,11 @@ impl SparseMatrix {
         rows.binary_search(&row).ok().map(|k| range.start + k)
     }
 
+    /// Stored entries of column `col`.
+    pub fn column_length(&self, col: usize) -> usize {
+        self.symbolic.col_range(col).len()
+    }
+
     /// Entry `(row, col)` (0 outside the pattern).
     pub fn get(&self, row: usize, col: usize) -> f64 {
         self.position(row, col).map_or(0.0, |p| self.values[p])
