@@ -53,6 +53,37 @@ impl fmt::Display for AssemblyError {
 
 impl std::error::Error for AssemblyError {}
 
+/// A model's tangent matrix with the storage index of every element's and
+/// membrane triangle's node-pair blocks, so that assembly does no pattern
+/// searches; it dereferences to the matrix.
+#[derive(Clone, Debug)]
+pub struct Tangent {
+    matrix: SparseMatrix,
+    /// [`SparseMatrix::block_starts`] of each element, then of each
+    /// membrane triangle.
+    blocks: Vec<u32>,
+}
+
+impl Tangent {
+    /// The matrix, and the block starts from index `offset` on.
+    fn split(&mut self, offset: usize) -> (&mut SparseMatrix, &[u32]) {
+        (&mut self.matrix, &self.blocks[offset..])
+    }
+}
+
+impl std::ops::Deref for Tangent {
+    type Target = SparseMatrix;
+    fn deref(&self) -> &SparseMatrix {
+        &self.matrix
+    }
+}
+
+impl std::ops::DerefMut for Tangent {
+    fn deref_mut(&mut self) -> &mut SparseMatrix {
+        &mut self.matrix
+    }
+}
+
 /// A mesh with sections, loads and prescribed displacements, all loads and
 /// prescribed values proportional to the load factor `λ ∈ [0, 1]`.
 pub struct Model {
@@ -138,15 +169,24 @@ impl Model {
         (0..used.len()).filter(|&n| !used[n]).collect()
     }
 
-    /// Sparsity pattern of the elements, the rigid bodies (two pseudo-nodes
-    /// each) and extra coupled node groups.
-    pub fn sparsity(&self, extra: &[Vec<usize>]) -> SparseMatrix {
+    /// Tangent over the sparsity pattern of the elements, the rigid bodies
+    /// (two pseudo-nodes each) and extra coupled node groups.
+    pub fn tangent(&self, extra: &[Vec<usize>]) -> Tangent {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
-        let membranes = self.membrane_triangles().map(|(_, t)| t.as_slice());
+        let membranes = || self.membrane_triangles().map(|(_, t)| t.as_slice());
         let rigid = self.rigid.couplings(&self.mesh, extra);
-        let extra = extra.iter().chain(&rigid).map(Vec::as_slice).chain(membranes);
+        let extra = extra.iter().chain(&rigid).map(Vec::as_slice).chain(membranes());
         let pseudo_nodes = self.rigid.dof_count() / 3;
-        SparseMatrix::with_node_groups(self.mesh.nodes.len() + pseudo_nodes, elements.chain(extra))
+        let matrix = SparseMatrix::with_node_groups(
+            self.mesh.nodes.len() + pseudo_nodes,
+            elements.clone().chain(extra),
+        );
+        let blocks = elements
+            .chain(membranes())
+            .flat_map(|nodes| matrix.block_starts(nodes))
+            .map(|p| u32::try_from(p).expect("tangent storage beyond u32 indices"))
+            .collect();
+        Tangent { matrix, blocks }
     }
 
     /// External force `f_ext` at `λ = 1` (N): consistent gravity
@@ -196,12 +236,12 @@ impl Model {
     }
 
     /// Internal force `f_int(u)` into `force` and, if given, the tangent
-    /// `∂f_int/∂u` into `tangent` (overwritten; pattern from [`Self::sparsity`]).
+    /// `∂f_int/∂u` into `tangent` (overwritten; from [`Self::tangent`]).
     pub fn internal_force(
         &self,
         u: &[f64],
         force: &mut [f64],
-        tangent: Option<&mut SparseMatrix>,
+        tangent: Option<&mut Tangent>,
     ) -> Result<(), AssemblyError> {
         force.fill(0.0);
         let mut tangent = tangent;
@@ -229,15 +269,17 @@ impl Model {
         &self,
         u: &[f64],
         force: &mut [f64],
-        mut tangent: Option<&mut SparseMatrix>,
+        mut tangent: Option<&mut Tangent>,
     ) -> Result<(), AssemblyError> {
         let first = self.mesh.element_count();
+        let offset = first * self.mesh.kind.nodes_per_element().pow(2);
         for (k, (layer, t)) in self.membrane_triangles().enumerate() {
             let x0 = t.map(|n| self.mesh.nodes[n]);
             let ue = t.map(|n| Vector3::new(u[3 * n], u[3 * n + 1], u[3 * n + 2]));
             let (fe, ke) = membrane_force_and_stiffness(&layer.section, &x0, &ue)
                 .map_err(|error| AssemblyError { element: first + k, error })?;
-            scatter(t, &fe, &ke, force, tangent.as_deref_mut());
+            let blocks = tangent.as_deref_mut().map(|t| t.split(offset + 9 * k));
+            scatter(t, &fe, &ke, force, blocks);
         }
         Ok(())
     }
@@ -247,7 +289,7 @@ impl Model {
         kernel: Kernel<N, D>,
         u: &[f64],
         force: &mut [f64],
-        mut tangent: Option<&mut SparseMatrix>,
+        mut tangent: Option<&mut Tangent>,
     ) -> Result<(), AssemblyError> {
         for e in 0..self.mesh.element_count() {
             let conn: &[usize; N] = self.mesh.element(e).try_into().expect("element size");
@@ -256,27 +298,30 @@ impl Model {
             let material = self.sections[self.mesh.regions[e]].material.as_ref();
             let (fe, ke) =
                 kernel(&x0, &ue, material).map_err(|error| AssemblyError { element: e, error })?;
-            scatter(conn, &fe, &ke, force, tangent.as_deref_mut());
+            let blocks = tangent.as_deref_mut().map(|t| t.split(N * N * e));
+            scatter(conn, &fe, &ke, force, blocks);
         }
         Ok(())
     }
 }
 
-/// Adds an element's force `fe` and tangent `ke` (node-major over `nodes`).
+/// Adds an element's force `fe` and tangent `ke` (node-major over `nodes`)
+/// to `force` and to the matrix at the element's block starts.
 fn scatter<const D: usize>(
     nodes: &[usize],
     fe: &SVector<f64, D>,
     ke: &SMatrix<f64, D, D>,
     force: &mut [f64],
-    tangent: Option<&mut SparseMatrix>,
+    tangent: Option<(&mut SparseMatrix, &[u32])>,
 ) {
     for (a, &n) in nodes.iter().enumerate() {
         for i in 0..3 {
             force[3 * n + i] += fe[3 * a + i];
         }
     }
-    if let Some(k) = tangent {
-        k.add_node_block(nodes, |p, q| ke[(p, q)]);
+    if let Some((k, starts)) = tangent {
+        let starts = starts.iter().map(|&p| p as usize);
+        k.add_node_block_at(nodes, starts, |p, q| ke[(p, q)]);
     }
 }
 

@@ -36,7 +36,7 @@ mod tests;
 
 pub use linear::Factorization;
 
-use super::assembly::{AssemblyError, Constraints, Model, SparseMatrix};
+use super::assembly::{AssemblyError, Constraints, Model, SparseMatrix, Tangent};
 use super::contact::ContactInterface;
 use linear::LinearSolver;
 use std::fmt;
@@ -269,7 +269,7 @@ struct Work<'a, 'b> {
     constraints: Constraints,
     f_ext: Vec<f64>,
     residual: Vec<f64>,
-    tangent: SparseMatrix,
+    tangent: Tangent,
     /// The tangent without its unsymmetric part (preconditioner).
     symmetric_part: SparseMatrix,
     unsymmetric_solves: usize,
@@ -308,7 +308,7 @@ impl NewtonSolver {
     ) -> Result<Solution, SolveError> {
         let couplings: Vec<Vec<usize>> = contacts.iter().flat_map(|c| c.couplings()).collect();
         let ndof = model.dof_count();
-        let tangent = model.sparsity(&couplings);
+        let tangent = model.tangent(&couplings);
         let mut work = Work {
             model,
             from,
@@ -317,7 +317,7 @@ impl NewtonSolver {
             constraints: Constraints::new(ndof, &fixed_dofs(model)).hold(&model.rigid.slave_dofs()),
             f_ext: model.external_force().map_err(SolveError::Load)?,
             residual: vec![0.0; ndof],
-            symmetric_part: tangent.clone(),
+            symmetric_part: SparseMatrix::clone(&tangent),
             tangent,
             unsymmetric_solves: 0,
             lu_solves: 0,
@@ -583,7 +583,7 @@ fn evaluate_untimed(
         .internal_force(u, &mut work.residual, tangent)
         .map_err(IncrementFailure::Element)?;
     for c in work.contacts.iter() {
-        let tangent = with_tangent.then_some(&mut work.tangent);
+        let tangent = with_tangent.then_some(&mut *work.tangent);
         c.add_force_and_tangent(
             &work.model.mesh.nodes,
             u,
@@ -600,7 +600,7 @@ fn evaluate_untimed(
         .iter_mut()
         .zip(&work.f_ext)
         .for_each(|(r, f)| *r -= loads * f);
-    let tangent = with_tangent.then_some(&mut work.tangent);
+    let tangent = with_tangent.then_some(&mut *work.tangent);
     work.model.rigid.condense(
         &work.model.mesh.nodes,
         u,

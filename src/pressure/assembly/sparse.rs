@@ -113,21 +113,45 @@ impl SparseMatrix {
         self.values[position] += value;
     }
 
+    /// Storage index of the `3 × 3` block of each node pair of `nodes`
+    /// (its `(0, 0)` entry), column node outer, row node inner.
+    ///
+    /// # Panics
+    /// If a node pair is not coupled in the pattern.
+    pub fn block_starts<'a>(&'a self, nodes: &'a [usize]) -> impl Iterator<Item = usize> + 'a {
+        nodes.iter().flat_map(move |&nb| {
+            nodes.iter().map(move |&na| {
+                self.position(3 * na, 3 * nb)
+                    .expect("node pair outside the sparsity pattern")
+            })
+        })
+    }
+
     /// Adds the dense block `entry(p, q)` over the node-major DOFs of `nodes`
     /// (`p`, `q` local DOF indices).
     ///
     /// # Panics
     /// If a node pair is not coupled in the pattern.
     pub fn add_node_block(&mut self, nodes: &[usize], entry: impl Fn(usize, usize) -> f64) {
+        let starts: Vec<usize> = self.block_starts(nodes).collect();
+        self.add_node_block_at(nodes, starts.into_iter(), entry);
+    }
+
+    /// [`Self::add_node_block`] with the blocks' storage indices given, as
+    /// [`Self::block_starts`] lists them.
+    pub fn add_node_block_at(
+        &mut self,
+        nodes: &[usize],
+        mut starts: impl Iterator<Item = usize>,
+        entry: impl Fn(usize, usize) -> f64,
+    ) {
         let col_ptrs = self.symbolic.col_ptrs();
         for (b, &nb) in nodes.iter().enumerate() {
             // A node's three columns share one pattern, and its three DOFs
-            // are consecutive rows: one search finds the 3 × 3 block.
+            // are consecutive rows.
             let column_length = col_ptrs[3 * nb + 1] - col_ptrs[3 * nb];
-            for (a, &na) in nodes.iter().enumerate() {
-                let first = self
-                    .position(3 * na, 3 * nb)
-                    .expect("node pair outside the sparsity pattern");
+            for a in 0..nodes.len() {
+                let first = starts.next().expect("a storage index per node pair");
                 for j in 0..3 {
                     for i in 0..3 {
                         self.values[first + j * column_length + i] += entry(3 * a + i, 3 * b + j);

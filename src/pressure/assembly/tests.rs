@@ -42,7 +42,7 @@ fn global_tangent_matches_central_differences() {
         let mut rng = Rng::new(7);
         let u: Vec<f64> = (0..ndof).map(|_| 3e-4 * rng.uniform()).collect(); // strains of a few %
         let v: Vec<f64> = (0..ndof).map(|_| rng.uniform()).collect();
-        let mut k = model.sparsity(&[]);
+        let mut k = model.tangent(&[]);
         let mut f = vec![0.0; ndof];
         model.internal_force(&u, &mut f, Some(&mut k)).unwrap();
         let first = k.clone();
@@ -99,7 +99,7 @@ fn the_free_block_leaves_out_the_fixed_rows_and_columns() {
     let mut model = two_layer_block(ElementKind::Tet4);
     model.prescribe("z-", 2, -1e-3);
     let c = Constraints::new(model.dof_count(), &model.dirichlet);
-    let mut k = model.sparsity(&[]);
+    let mut k = model.tangent(&[]);
     let mut f = vec![0.0; model.dof_count()];
     model
         .internal_force(&vec![0.0; model.dof_count()], &mut f, Some(&mut k))

@@ -6,7 +6,7 @@
 use super::rotation::{rotate, rotate_hessians, rotate_jacobian, rotation_matrix};
 use super::*;
 use crate::pressure::assembly::tests::two_layer_block;
-use crate::pressure::assembly::{Model, Section};
+use crate::pressure::assembly::{Model, Section, Tangent};
 use crate::pressure::material::NeoHookean;
 use crate::pressure::mesh::{structured_box, ElementKind};
 use crate::pressure::solver::NewtonSolver;
@@ -52,7 +52,7 @@ fn rotation_matches_nalgebra_and_its_derivatives_match_differences() {
 
 /// Residual and tangent the solver sees: element forces minus gravity,
 /// slaves condensed onto their bodies.
-fn condensed(model: &Model, u: &[f64], tangent: Option<&mut SparseMatrix>) -> Vec<f64> {
+fn condensed(model: &Model, u: &[f64], tangent: Option<&mut Tangent>) -> Vec<f64> {
     let mut r = vec![0.0; model.dof_count()];
     let mut tangent = tangent;
     model
@@ -60,6 +60,7 @@ fn condensed(model: &Model, u: &[f64], tangent: Option<&mut SparseMatrix>) -> Ve
         .unwrap();
     let f_ext = model.external_force().unwrap();
     r.iter_mut().zip(&f_ext).for_each(|(a, b)| *a -= b);
+    let tangent = tangent.map(|k| &mut **k);
     model
         .rigid
         .condense(&model.mesh.nodes, u, 1.0, &mut r, tangent);
@@ -117,7 +118,7 @@ fn condensed_tangent_matches_central_differences() {
             (0..3).for_each(|i| u[3 * n + i] += moved[i]);
         }
         model.rigid.place_slaves(&model.mesh.nodes, &mut u);
-        let mut k = model.sparsity(&[]);
+        let mut k = model.tangent(&[]);
         condensed(&model, &u, Some(&mut k));
         let mut kv = vec![0.0; ndof];
         k.mul_vec(&v, &mut kv);

@@ -269,7 +269,7 @@ fn cushion_block_benchmark() {
     let iterations: usize = sol.steps.iter().map(|s| s.iterations).sum();
     eprintln!(
         "cushion: {} nodes, {} DOF, {} TET10, tangent nnz {}, {} increments ({} cut back), {iterations} Newton iterations, {:.2} s total, {:.3} s per iteration; plate force {force:.1} N ({:.1} kPa mean)",
-        model.mesh.nodes.len(), model.dof_count(), model.mesh.element_count(), model.sparsity(&[]).nnz(), sol.steps.len(), sol.cutbacks, elapsed, elapsed / iterations as f64, force / (size * size) * 1e-3
+        model.mesh.nodes.len(), model.dof_count(), model.mesh.element_count(), model.tangent(&[]).nnz(), sol.steps.len(), sol.cutbacks, elapsed, elapsed / iterations as f64, force / (size * size) * 1e-3
     );
     eprintln!("{:?}", sol.steps);
     // ν = 0 foam under a frictional plate: uniaxial strain = uniaxial stress.
