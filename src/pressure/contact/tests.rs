@@ -82,6 +82,22 @@ fn tangent_error(c: &NodeToSurface, x0: &[Vector3<f64>], u: &[f64], rng: &mut Rn
         / scale
 }
 
+/// [`tangent_error`] at a `u` where every slave is in contact and sticks
+/// (or slips, as `sticking` says).
+fn friction_tangent_error(
+    c: &NodeToSurface,
+    x0: &[Vector3<f64>],
+    u: &[f64],
+    sticking: bool,
+    rng: &mut Rng,
+) -> f64 {
+    let states = c.results(x0, u, 1.0);
+    assert!(states
+        .iter()
+        .all(|s| s.sticking == sticking && s.pressure > 0.0));
+    tangent_error(c, x0, u, rng)
+}
+
 /// A small block hovering 0.1 mm above a larger block's top face.
 fn two_blocks(kind: ElementKind) -> Mesh {
     let mut mesh = structured_box(Vector3::zeros(), [0.01, 0.01, 0.01], [2, 2, 1], kind);
@@ -134,11 +150,7 @@ fn contact_tangents_match_central_differences() {
             u[3 * n] += slide * (1.0 + 0.1 * rng.uniform());
             u[3 * n + 1] += 0.3 * slide * rng.uniform();
         }
-        let states = rough.results(&mesh.nodes, &u, 1.0);
-        assert!(states
-            .iter()
-            .all(|s| s.sticking == sticking && s.pressure > 0.0));
-        let e = tangent_error(&rough, &mesh.nodes, &u, &mut rng);
+        let e = friction_tangent_error(&rough, &mesh.nodes, &u, sticking, &mut rng);
         assert!(e < 1e-6, "surface master, sticking {sticking}: {e:e}");
     }
     // Rigid plane with friction, in stick (small slide) and slip (large slide).
@@ -160,11 +172,7 @@ fn contact_tangents_match_central_differences() {
             u[3 * n + 1] = 0.3 * slide * rng.uniform();
             u[3 * n + 2] = -2e-4 * (1.0 + 0.1 * rng.uniform());
         }
-        let states = rigid.results(&mesh.nodes, &u, 1.0);
-        assert!(states
-            .iter()
-            .all(|s| s.sticking == sticking && s.pressure > 0.0));
-        let e = tangent_error(&rigid, &mesh.nodes, &u, &mut rng);
+        let e = friction_tangent_error(&rigid, &mesh.nodes, &u, sticking, &mut rng);
         assert!(e < 1e-6, "rigid plane, sticking {sticking}: {e:e}");
     }
 }
