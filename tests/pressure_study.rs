@@ -8,17 +8,20 @@ mod common;
 use seatcomfort::analysis::pressure_study::{mean_effect, table_6_3, METRICS, TABLE_6_3, THICKNESS_AND_STIFFNESS, WIDTH_DEPTH_FRICTION};
 
 /// `(variant, metric)` entries where the thesis changes by at least 10
-/// points and ours changes the same way by at least one point (11 of the
+/// points and ours changes the same way by at least one point (14 of the
 /// thesis's 24 on the seat-foam reference seat; `seatcomfort
-/// pressure-sensitivity` prints the rest). Thick+ max shear is not held:
-/// its single-node peak moves with the Newton path's load increments
-/// (89.5–109 % of the reference over three solver paths), so its sign is
-/// not resolved.
+/// pressure-sensitivity` prints the rest). Several agree by only 1–3
+/// points, and those move with the Newton path's load increments: Thick+
+/// max shear, no longer held, read 109, 89.5 and 99 % of the reference
+/// over three solver paths.
 const SAME_SIGN: &[(&str, &str)] = &[
     ("Width+", "SPD_pct"),
     ("Depth+", "SPD_pct"),
+    ("Depth-", "SPD_pct"),
+    ("Thick+", "max_pressure"),
     ("Thick-", "max_pressure"),
     ("Thick-", "max_shear"),
+    ("Thick-", "min_shear"),
     ("Stiff+", "avg_pressure"),
     ("Stiff+", "max_pressure"),
     ("Stiff+", "contact_area"),
