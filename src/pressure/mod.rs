@@ -48,7 +48,7 @@
 //! call `NewtonSolver::solve(&model, &mut [&mut contact])`, then read
 //! `Solution::u`, `Solution::reaction` and `NodeToSurface::results`.
 //! On a 0.4 × 0.4 × 0.1 m TET10 foam block (9 801 nodes, 29 403 DOF) one
-//! Newton iteration takes ≈ 0.75 s on one core (`cargo test --release
+//! Newton iteration takes ≈ 0.71 s on one core (`cargo test --release
 //! --lib cushion_block_benchmark -- --ignored --nocapture`).
 //!
 //! Conventions: SI units; Voigt order `11, 22, 33, 12, 23, 13` with
