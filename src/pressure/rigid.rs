@@ -270,10 +270,11 @@ impl RigidBodies {
         if let Some(k) = tangent {
             transform_tangent(k, n, &jacobians, &mut coupled);
             for ((a, b), block) in coupled {
-                let (ra, cb) = (Self::dof(n, a, 0), Self::dof(n, b, 0));
+                let first = coupling_position(k, Self::dof(n, a, 0), Self::dof(n, b, 0));
+                let length = k.column_length(Self::dof(n, b, 0));
                 for i in 0..6 {
                     for j in 0..6 {
-                        add_entry(k, ra + i, cb + j, block[(i, j)]);
+                        k.add_at(first + j * length + i, block[(i, j)]);
                     }
                 }
             }
@@ -318,11 +319,13 @@ impl RigidBodies {
     }
 }
 
-fn add_entry(k: &mut SparseMatrix, row: usize, col: usize, value: f64) {
-    let p = k
-        .position(row, col)
-        .expect("rigid-body coupling outside the sparsity pattern");
-    k.add_at(p, value);
+/// Storage index of `(row, col)`, the first of a body's six rows or
+/// columns: a body's DOFs (its two pseudo-nodes, always coupled together)
+/// are consecutive rows of each column and columns of one pattern, so the
+/// others lie at `+ i` and `+ j · column length`.
+fn coupling_position(k: &SparseMatrix, row: usize, col: usize) -> usize {
+    k.position(row, col)
+        .expect("rigid-body coupling outside the sparsity pattern")
 }
 
 /// `K ← Tᵀ K T` on the slave rows/columns: slave–free entries go to the
@@ -361,19 +364,13 @@ fn transform_tangent(
             }
         }
     });
-    let position = |k: &SparseMatrix, row: usize, col: usize| {
-        k.position(row, col)
-            .expect("rigid-body coupling outside the sparsity pattern")
-    };
-    // A body's six DOFs (its two pseudo-nodes, always coupled together) are
-    // consecutive rows of each column and columns of one pattern.
     for (b, col, values) in to_rows {
-        let first = position(k, RigidBodies::dof(n, b, 0), col);
+        let first = coupling_position(k, RigidBodies::dof(n, b, 0), col);
         (0..6).for_each(|i| k.add_at(first + i, values[i]));
     }
     for (b, row, values) in to_columns {
         let body = RigidBodies::dof(n, b, 0);
-        let (first, length) = (position(k, row, body), k.column_length(body));
+        let (first, length) = (coupling_position(k, row, body), k.column_length(body));
         (0..6).for_each(|j| k.add_at(first + j * length, values[j]));
     }
 }
