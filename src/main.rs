@@ -23,6 +23,10 @@ const USAGE: &str = "usage: seatcomfort <command>
                               Table 6.2) as DIR/index.html (default: report/)
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
   shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
+  modes [--max-hz F]          the multibody occupant on both seats linearized about its settled state (small amplitude:
+                              contacts stick, foam on its unloading curve): natural frequencies, damping ratios, the body
+                              regions that move in each mode (default up to 20 Hz), and the small-amplitude transmissibility
+                              peaks
   sweep [--out FILE]          the thesis 3.2 reference sweep as a CSV table (time, floor.acc_z) at 200 Hz
   sensitivity                 export, then thesis Table 6.2 (seat and suspension variants) through the FMU, next to the thesis
   chapter5 [--size MM] [--tet10] [--out DIR]
@@ -109,6 +113,34 @@ fn model_description(write: bool) -> Result<(), String> {
             println!("wrote {}", path.display());
         } else {
             print!("{xml}");
+        }
+    }
+    Ok(())
+}
+
+/// The multibody occupant's small-amplitude modes and transmissibility peaks on both seats.
+fn modes(max_hz: f64) -> Result<(), String> {
+    use seatcomfort::analysis::peaks::largest_peak;
+    use seatcomfort::vibration::{linear::Linearized, occupant::Configuration, seat::SeatData, simulation::SeatedVibration};
+    for (name, file) in [("rigid", "rigid_seat.xml"), ("standard", "standard_car_seat.xml")] {
+        let seat = SeatData::read(&repository().join("fmu/HumanSeatVibration/resources").join(file))?;
+        let linear = Linearized::of(&SeatedVibration::new(&seat, &Configuration::default())?);
+        println!("\n{name} seat: modes up to {max_hz} Hz");
+        println!("{:>8} {:>8}  regions moving (share of the kinetic energy)", "f [Hz]", "damping");
+        for m in linear.modes(max_hz) {
+            let bodies: Vec<String> = m.energy_shares.iter().take(3).map(|(body, share)| format!("{body} {:.0} %", 100.0 * share)).collect();
+            println!("{:>8.2} {:>8.3}  {}", m.frequency_hz, m.damping_ratio, bodies.join(", "));
+        }
+        let f: Vec<f64> = (10..=300).map(|i| 0.05 * i as f64).collect();
+        let h = linear.seat_to_pelvis_t1_head(&f);
+        println!("small-amplitude transmissibility peaks, 0.5-15 Hz (the 0.4 g sweep: `seatcomfort shaker`)");
+        // In the order of `validation::TRANSMISSIBILITIES`.
+        let magnitudes: Vec<[f64; 5]> = h.iter().map(|h| [h[0].norm(), h[1].norm(), h[2].norm(), (h[1] / h[0]).norm(), (h[2] / h[0]).norm()]).collect();
+        for (k, (label, ..)) in validation::TRANSMISSIBILITIES.iter().enumerate() {
+            let y: Vec<f64> = magnitudes.iter().map(|m| m[k]).collect();
+            if let Some(peak) = largest_peak(&f, &y, (0.5, 15.0)) {
+                println!("{label:>16} {:>6.2} Hz  |H| {:.2}", peak.frequency_hz, peak.value);
+            }
         }
     }
     Ok(())
@@ -625,6 +657,10 @@ fn main() -> ExitCode {
         Some("demo") => demo(),
         Some("sensitivity") => sensitivity(),
         Some("report") => report(&option(&args, "--out").map_or_else(|| repository().join("report"), PathBuf::from)),
+        Some("modes") => match option(&args, "--max-hz").map_or(Ok(20.0), str::parse::<f64>) {
+            Ok(max_hz) if max_hz > 0.0 => modes(max_hz),
+            _ => Err(format!("--max-hz takes a positive frequency in Hz\n{USAGE}")),
+        },
         Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
         Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
         Some("coupled") => millimetres(&args, 25.0).and_then(|size| {

@@ -2,6 +2,7 @@
 
 pub mod analytical;
 pub mod contact;
+pub mod linear;
 pub mod multibody;
 pub mod occupant;
 pub mod planar;

@@ -201,6 +201,17 @@ pub fn spinal_levels() -> impl Iterator<Item = &'static str> {
     SPINE.iter().map(|l| l.joint_below).chain(std::iter::once("C0C1"))
 }
 
+/// The part of the body a body belongs to: the lumbar spine, the thoracic
+/// spine or the neck for a spinal body, the body's own name otherwise.
+pub fn body_region(name: &str) -> &str {
+    match SPINE.iter().position(|l| l.body == name) {
+        Some(0..=4) => "lumbar spine",
+        Some(5..=16) => "thoracic spine",
+        Some(_) => "neck",
+        None => name,
+    }
+}
+
 /// de Leva (1996) male limb and head segments at 75.7 kg and 1.74 m: mass (both
 /// sides), length, centre of mass from the proximal end and sagittal radius of
 /// gyration, as fractions of length.
