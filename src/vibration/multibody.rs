@@ -552,15 +552,50 @@ const NEWTON_ITERATIONS: usize = 40;
 const SETTLING_RETRIES: usize = 5;
 /// Settling: velocities are bled off at this rate (1/s) until the occupant rests.
 const RELAXATION_RATE_PER_S: f64 = 20.0;
+/// Settling's time step, below the stable step of the reference occupants so
+/// that the contacts' loading curves, stiffer than the joints, stay stable too.
+const SETTLING_STEP_S: f64 = 2.5e-4;
+/// Classical RK4 is stable to `|λ h| ≈ 2.6–2.8`; the margin covers what the
+/// per-bushing estimate leaves out (lever arms, contact): the reference
+/// occupant's linearization at rest leaves RK4 stable up to 2.11/ω
+/// (0.81 ms, eigenvalues of the finite-difference Jacobian), and it is run
+/// at 1.9/ω, 10 % below.
+const RK4_STABLE: f64 = 1.9;
 
 impl System {
+    /// The largest step RK4 stays stable with: `|λ h|` within its stability
+    /// region for the fastest bushing mode, whose eigenvalue has modulus `ω` when
+    /// underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal joints
+    /// doubles stiffness and damping for its highest mode).
+    pub fn stable_rk4_step(&self) -> f64 {
+        let fastest = self
+            .bushings
+            .iter()
+            .flat_map(|b| {
+                let inv_mass = 1.0 / self.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].mass_kg);
+                let inv_inertia = 1.0 / self.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].inertia_kg_m2);
+                (0..3).map(move |i| {
+                    let inv = if i < 2 { inv_mass } else { inv_inertia };
+                    let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
+                    if sigma > omega {
+                        sigma + (sigma * sigma - omega * omega).sqrt()
+                    } else {
+                        omega
+                    }
+                })
+            })
+            .fold(0.0, f64::max);
+        RK4_STABLE / fastest
+    }
+
     /// The static equilibrium under gravity nearest `y` (thesis §4.2.3: the model
     /// is set above the seat and sinks in): damped settling on the loading curves,
     /// then Newton's method on the static forces. Returns the residual (N or N·m).
     pub fn settle(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
         let nv = self.n_dof();
         let mut integrator = Integrator::new(self);
-        let h = 2.5e-4;
+        // Heavily damped joints (a user's damping factor) need a shorter step.
+        let h = SETTLING_STEP_S.min(self.stable_rk4_step());
         for _ in 0..(max_settling_s / h).ceil() as usize {
             integrator.step(self, y, h, |_| FloorInput::default(), true, memory, None);
             let bleed = (-RELAXATION_RATE_PER_S * h).exp();
@@ -590,8 +625,17 @@ impl System {
         if residual < STALLED_ACCEPTABLE_N {
             Ok(residual)
         } else {
-            Err(not_converged(residual))
+            Err(self.not_converged(y, memory))
         }
+    }
+
+    /// Where the static residual at `y` is largest, for the error message.
+    fn not_converged(&self, y: &[f64], memory: &ContactMemory) -> String {
+        let r = self.static_residual(y, memory, &mut self.new_loads(), &mut vec![0.0; self.n_state()]);
+        let k = (0..r.len()).max_by(|a, b| r[*a].abs().total_cmp(&r[*b].abs())).unwrap_or(0);
+        let (name, component) = self.dof.iter().zip(&self.bodies).find_map(|(dof, b)| dof.filter(|i| (*i..*i + 3).contains(&k)).map(|i| (b.name.as_str(), k - i))).unwrap_or(("?", 0));
+        let (what, unit) = [("fore-aft force", "N"), ("vertical force", "N"), ("pitch moment", "N·m")][component];
+        format!("the static equilibrium did not converge: largest residual {:.3e} {unit}, the {what} on the {name}", r.get(k).map_or(f64::NAN, |x| x.abs()))
     }
 
     /// Generalized static forces `m a` at positions `q`, at rest, level floor.
@@ -661,10 +705,6 @@ fn mode(settling: bool, m: &ContactMemory) -> Hysteresis<'_> {
     } else {
         Hysteresis::Active(m)
     }
-}
-
-fn not_converged(residual: f64) -> String {
-    format!("the static equilibrium did not converge: largest residual force {residual:.3e} N")
 }
 
 /// Classical Runge–Kutta on a `System`, with buffers kept between steps.

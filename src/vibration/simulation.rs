@@ -2,7 +2,7 @@
 //! seat, then integrate under floor motion and report what the accelerometers,
 //! the spine and the seat mounting see.
 
-use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads, System};
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads};
 use super::occupant::{Configuration, SeatedOccupant};
 use super::planar::Vec2;
 use super::seat::SeatData;
@@ -32,7 +32,7 @@ pub struct SeatedVibration {
     pub seat_surface_acc_z_at_step_start: f64,
     /// Largest static residual force after settling (N).
     pub settling_residual_n: f64,
-    /// See `stable_step`; fixed once the model is built.
+    /// See `System::stable_rk4_step`; fixed once the model is built.
     stable_step_s: f64,
 }
 
@@ -40,12 +40,6 @@ pub struct SeatedVibration {
 const SETTLING_S: f64 = 3.0;
 /// Posture corrections: each shrinks the spine's deviation from the reference ~10×.
 const POSTURE_ITERATIONS: usize = 3;
-/// Classical RK4 is stable to `|λ h| ≈ 2.6–2.8`; the margin covers what the
-/// per-bushing estimate leaves out (lever arms, contact): the reference
-/// occupant's linearization at rest leaves RK4 stable up to 2.11/ω
-/// (0.81 ms, eigenvalues of the finite-difference Jacobian), and it is run
-/// at 1.9/ω, 10 % below.
-const RK4_STABLE: f64 = 1.9;
 
 impl SeatedVibration {
     pub fn new(seat: &SeatData, config: &Configuration) -> Result<SeatedVibration, String> {
@@ -57,7 +51,7 @@ impl SeatedVibration {
         let system = &occupant.system;
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
-        let stable_step_s = stable_step(system);
+        let stable_step_s = system.stable_rk4_step();
         let mut sim = SeatedVibration {
             occupant,
             settled: y.clone(),
@@ -225,35 +219,11 @@ impl SeatedVibration {
     }
 }
 
-/// The largest step RK4 stays stable with: `|λ h|` within its stability
-/// region for the fastest bushing mode, whose eigenvalue has modulus `ω` when
-/// underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal joints
-/// doubles stiffness and damping for its highest mode).
-fn stable_step(s: &System) -> f64 {
-    let fastest = s
-        .bushings
-        .iter()
-        .flat_map(|b| {
-            let inv_mass = 1.0 / s.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].mass_kg);
-            let inv_inertia = 1.0 / s.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / s.bodies[p].inertia_kg_m2);
-            (0..3).map(move |i| {
-                let inv = if i < 2 { inv_mass } else { inv_inertia };
-                let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
-                if sigma > omega {
-                    sigma + (sigma * sigma - omega * omega).sqrt()
-                } else {
-                    omega
-                }
-            })
-        })
-        .fold(0.0, f64::max);
-    RK4_STABLE / fastest
-}
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vibration::occupant::spinal_levels;
+    use crate::vibration::occupant::{spinal_levels, TissueFactors};
 
     fn seat(name: &str) -> SeatData {
         SeatData::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/HumanSeatVibration/resources").join(name)).unwrap()
@@ -294,6 +264,8 @@ mod tests {
             Configuration { cushion_stiffness_factor: 0.5, backrest_stiffness_factor: 0.5, suspension: Some((1.0e3, 0.0)), ..d.clone() },
             Configuration { backrest_angle_change_rad: 0.15, cushion_thickness_m: Some(0.06), ..d.clone() },
             Configuration { backrest_angle_change_rad: -0.1, suspension: Some((1.0e4, 5500.0)), ..d.clone() },
+            // Ten times the spinal rotational damping needs a shorter settling step.
+            Configuration { tissue: TissueFactors { spinal_rotational_damping: 10.0, ..TissueFactors::default() }, ..d.clone() },
         ];
         for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
             for (i, config) in corners.iter().enumerate() {
