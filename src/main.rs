@@ -128,8 +128,8 @@ fn modes(max_hz: f64) -> Result<(), String> {
         println!("\n{name} seat: modes up to {max_hz} Hz");
         println!("{:>8} {:>8}  regions moving (share of the kinetic energy)", "f [Hz]", "damping");
         for m in linear.modes(max_hz) {
-            let bodies: Vec<String> = m.energy_shares.iter().take(3).map(|(body, share)| format!("{body} {:.0} %", 100.0 * share)).collect();
-            println!("{:>8.2} {:>8.3}  {}", m.frequency_hz, m.damping_ratio, bodies.join(", "));
+            let regions: Vec<String> = m.energy_shares.iter().take(3).map(|(region, share)| format!("{region} {:.0} %", 100.0 * share)).collect();
+            println!("{:>8.2} {:>8.3}  {}", m.frequency_hz, m.damping_ratio, regions.join(", "));
         }
         let f: Vec<f64> = (10..=300).map(|i| 0.05 * i as f64).collect();
         let h = linear.seat_to_pelvis_t1_head(&f);

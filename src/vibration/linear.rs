@@ -247,6 +247,24 @@ mod tests {
         }
     }
 
+    /// RK4's amplification factor at `z = λh`.
+    fn rk4_amplification(z: Complex<f64>) -> f64 {
+        (1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0).norm()
+    }
+
+    /// The time step `SeatedVibration` takes from its per-joint estimate keeps
+    /// every small-amplitude mode inside RK4's stability region.
+    #[test]
+    fn the_stable_step_keeps_every_mode_inside_rk4s_stability_region() {
+        for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
+            let sim = settled(name);
+            let linear = Linearized::of(&sim);
+            let h = sim.stable_step();
+            let worst = linear.eigenvalues().into_iter().map(|l| rk4_amplification(l * h)).fold(0.0, f64::max);
+            assert!(worst <= 1.0, "{name}: |R(λh)| up to {worst} at h = {h} s");
+        }
+    }
+
     #[test]
     fn energy_shares_sum_to_one_and_the_lowest_modes_lie_in_the_sweep_band() {
         let modes = Linearized::of(&settled("rigid_seat.xml")).modes(20.0);

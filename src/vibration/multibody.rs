@@ -557,9 +557,8 @@ const RELAXATION_RATE_PER_S: f64 = 20.0;
 const SETTLING_STEP_S: f64 = 2.5e-4;
 /// Classical RK4 is stable to `|λ h| ≈ 2.6–2.8`; the margin covers what the
 /// per-bushing estimate leaves out (lever arms, contact): the reference
-/// occupant's linearization at rest leaves RK4 stable up to 2.11/ω
-/// (0.81 ms, eigenvalues of the finite-difference Jacobian), and it is run
-/// at 1.9/ω, 10 % below.
+/// occupant's linearization at rest (`vibration::linear`) leaves RK4 stable
+/// up to 2.11/ω (0.81 ms) on both seats, and it is run at 1.9/ω, 10 % below.
 const RK4_STABLE: f64 = 1.9;
 
 impl System {
