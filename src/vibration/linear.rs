@@ -49,8 +49,6 @@ pub struct Linearized {
     a: DMatrix<f64>,
     b: DVector<f64>,
     n_dof: usize,
-    /// Per free body: its offset in `x`, mass and pitch inertia.
-    bodies: Vec<(usize, usize, f64, f64)>,
     settled: SeatedVibration,
 }
 
@@ -90,10 +88,7 @@ impl Linearized {
         // The equations are linear in the floor's acceleration.
         let (at_rest, driven) = (derivative(&settled.y, 0.0), derivative(&settled.y, 1.0));
         let b = DVector::from_iterator(n, (0..n).map(|i| driven[i] - at_rest[i]));
-        let bodies = (0..system.bodies.len())
-            .filter_map(|k| system.dof_of(k).map(|i| (k, i, system.bodies[k].mass_kg, system.bodies[k].inertia_kg_m2)))
-            .collect();
-        Linearized { a, b, n_dof, bodies, settled }
+        Linearized { a, b, n_dof, settled }
     }
 
     /// Eigenvalues with positive imaginary part (one per oscillating mode) and
@@ -132,12 +127,13 @@ impl Linearized {
             let Some(next) = lu.solve(&shape) else { break };
             shape = next.unscale(next.norm());
         }
-        let names = &self.settled.occupant.system.bodies;
+        let system = &self.settled.occupant.system;
         let mut shares: Vec<(String, f64)> = Vec::new();
-        for &(k, i, mass, inertia) in &self.bodies {
+        for (k, body) in system.bodies.iter().enumerate() {
+            let Some(i) = system.dof_of(k) else { continue };
             let v = |c: usize| shape[self.n_dof + i + c].norm_sqr();
-            let energy = mass * (v(0) + v(1)) + inertia * v(2);
-            let region = body_region(&names[k].name);
+            let energy = body.mass_kg * (v(0) + v(1)) + body.inertia_kg_m2 * v(2);
+            let region = body_region(&body.name);
             match shares.iter_mut().find(|s| s.0 == region) {
                 Some(share) => share.1 += energy,
                 None => shares.push((region.to_string(), energy)),
@@ -171,12 +167,12 @@ impl Linearized {
         let occupant = &self.settled.occupant;
         let rows = [(occupant.pelvis, Vec2::zeros()), (occupant.t1, occupant.t1_site), (occupant.head, occupant.head_site)].map(|(body, site)| self.vertical_row(body, site));
         let n = self.a.nrows();
-        let b = self.b.map(|x| Complex::new(x, 0.0));
+        let (a, b) = (self.a.map(|x| Complex::new(x, 0.0)), self.b.map(|x| Complex::new(x, 0.0)));
         frequencies_hz
             .iter()
             .map(|f| {
                 let jw = Complex::new(0.0, 2.0 * std::f64::consts::PI * f);
-                let x = (DMatrix::identity(n, n) * jw - self.a.map(|x| Complex::new(x, 0.0))).lu().solve(&b).unwrap_or_else(|| DVector::from_element(n, Complex::new(f64::NAN, 0.0)));
+                let x = (DMatrix::identity(n, n) * jw - &a).lu().solve(&b).unwrap_or_else(|| DVector::from_element(n, Complex::new(f64::NAN, 0.0)));
                 // Relative accelerations jω·v; the floor's own acceleration is 1.
                 rows.each_ref().map(|row| Complex::new(1.0, 0.0) + jw * (0..self.n_dof).map(|j| x[self.n_dof + j] * row[j]).sum::<Complex<f64>>())
             })
@@ -187,13 +183,7 @@ impl Linearized {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vibration::occupant::Configuration;
-    use crate::vibration::seat::SeatData;
-
-    fn settled(name: &str) -> SeatedVibration {
-        let seat = SeatData::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/HumanSeatVibration/resources").join(name)).unwrap();
-        SeatedVibration::new(&seat, &Configuration::default()).unwrap()
-    }
+    use crate::vibration::simulation::tests::settled;
 
     #[test]
     fn the_settled_occupant_is_stable_and_follows_the_floor_at_low_frequency() {

@@ -221,15 +221,16 @@ impl SeatedVibration {
 
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::vibration::occupant::{spinal_levels, TissueFactors};
 
-    fn seat(name: &str) -> SeatData {
+    pub(crate) fn seat(name: &str) -> SeatData {
         SeatData::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/HumanSeatVibration/resources").join(name)).unwrap()
     }
 
-    fn settled(name: &str) -> SeatedVibration {
+    /// The default occupant settled on the seat data file `name` of the FMU resources.
+    pub(crate) fn settled(name: &str) -> SeatedVibration {
         SeatedVibration::new(&seat(name), &Configuration::default()).unwrap()
     }
 
