@@ -196,6 +196,26 @@ mod tests {
         }
     }
 
+    /// When correcting the posture tips the occupant (stiff buttocks on the
+    /// rigid seat), the posture kept rests stably and bends near the reference.
+    #[test]
+    fn the_posture_kept_after_a_tipping_correction_is_stable_and_near_the_reference() {
+        use crate::vibration::occupant::{Configuration, SeatedOccupant, TissueFactors};
+        use crate::vibration::simulation::tests::seat;
+        let config = Configuration { tissue: TissueFactors { buttocks_stiffness: 10.0, ..TissueFactors::default() }, ..Configuration::default() };
+        let sim = SeatedVibration::new(&seat("rigid_seat.xml"), &config).unwrap();
+        let linear = Linearized::of(&sim);
+        assert!(linear.largest_growth_rate() < 0.0, "growth rate {}", linear.largest_growth_rate());
+        let reference = SeatedOccupant::new(&seat("rigid_seat.xml"), &config);
+        let system = &sim.occupant.system;
+        for &j in &sim.occupant.spine {
+            let b = &system.bushings[j];
+            let parent = b.parent.map_or(0.0, |p| system.pose(&sim.y, p).angle);
+            let deviation = system.pose(&sim.y, b.child).angle - parent - reference.system.bushings[j].neutral_angle;
+            assert!(deviation.abs() < 2f64.to_radians(), "joint {j} bends {:.2} deg off the reference", deviation.to_degrees());
+        }
+    }
+
     /// A small sine through the time-domain model gives what the linearization says.
     #[test]
     fn a_small_sine_in_time_matches_the_linear_transmissibility() {

@@ -547,7 +547,7 @@ impl System {
 /// Static equilibrium: largest residual force accepted (N), Newton iterations, retries.
 const STATIC_TOLERANCE_N: f64 = 1e-6;
 /// Residual accepted when Newton stalls: 1e-4 of a 75 kg occupant's weight.
-const STALLED_ACCEPTABLE_N: f64 = 0.07;
+pub const STALLED_ACCEPTABLE_N: f64 = 0.07;
 const NEWTON_ITERATIONS: usize = 40;
 const SETTLING_RETRIES: usize = 5;
 /// Settling: velocities are bled off at this rate (1/s) until the occupant rests.

@@ -2,7 +2,7 @@
 //! seat, then integrate under floor motion and report what the accelerometers,
 //! the spine and the seat mounting see.
 
-use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads};
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads, STALLED_ACCEPTABLE_N};
 use super::occupant::{Configuration, SeatedOccupant};
 use super::planar::Vec2;
 use super::seat::SeatData;
@@ -74,11 +74,22 @@ impl SeatedVibration {
     /// Settle, with the muscles holding the reference spinal posture (§4.2.3):
     /// each spinal joint's neutral angle moves until the settled spine bends as
     /// the reference posture does, so its stiffness then carries the static load.
+    ///
+    /// A correction can tip an occupant that rested: with ten times stiffer
+    /// buttocks on the rigid seat the pelvis sits high and the back leans on the
+    /// backrest's top edge, and the corrected spine finds no rest there. Then
+    /// the last posture that rested is kept (it bends within about a degree of
+    /// the reference at each joint).
     fn hold_posture(occupant: &mut SeatedOccupant, y: &mut [f64], memory: &mut ContactMemory) -> Result<f64, String> {
-        let reference: Vec<f64> = occupant.spine.iter().map(|&j| occupant.system.bushings[j].neutral_angle).collect();
+        let neutral_angles = |o: &SeatedOccupant| -> Vec<f64> { o.spine.iter().map(|&j| o.system.bushings[j].neutral_angle).collect() };
+        let reference = neutral_angles(occupant);
+        let mut rested = None;
         for _ in 0..POSTURE_ITERATIONS {
             // Only the last equilibrium must converge; the ones before steer the posture.
-            occupant.system.settle(y, memory, SETTLING_S)?;
+            let residual = occupant.system.settle(y, memory, SETTLING_S)?;
+            if residual < STALLED_ACCEPTABLE_N {
+                rested = Some((residual, y.to_vec(), memory.clone(), neutral_angles(occupant)));
+            }
             let system = &mut occupant.system;
             for (&j, bend_ref) in occupant.spine.iter().zip(&reference) {
                 let b = &system.bushings[j];
@@ -87,7 +98,17 @@ impl SeatedVibration {
                 system.bushings[j].neutral_angle += bend_ref - bend;
             }
         }
-        occupant.system.settle_robustly(y, memory, SETTLING_S)
+        let tipped = match occupant.system.settle_robustly(y, memory, SETTLING_S) {
+            Ok(residual) => return Ok(residual),
+            Err(e) => e,
+        };
+        let (residual, rested_y, rested_memory, rested_angles) = rested.ok_or(tipped)?;
+        y.copy_from_slice(&rested_y);
+        *memory = rested_memory;
+        for (&j, angle) in occupant.spine.iter().zip(rested_angles) {
+            occupant.system.bushings[j].neutral_angle = angle;
+        }
+        Ok(residual)
     }
 
     /// The largest step RK4 stays stable with (asked at every communication step).
@@ -267,6 +288,8 @@ pub(crate) mod tests {
             Configuration { backrest_angle_change_rad: -0.1, suspension: Some((1.0e4, 5500.0)), ..d.clone() },
             // Ten times the spinal rotational damping needs a shorter settling step.
             Configuration { tissue: TissueFactors { spinal_rotational_damping: 10.0, ..TissueFactors::default() }, ..d.clone() },
+            // Stiff buttocks sit high on the rigid seat: correcting the posture tips the occupant.
+            Configuration { tissue: TissueFactors { buttocks_stiffness: 10.0, ..TissueFactors::default() }, ..d.clone() },
         ];
         for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
             for (i, config) in corners.iter().enumerate() {
