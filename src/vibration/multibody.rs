@@ -589,17 +589,23 @@ impl System {
 
     /// The static equilibrium under gravity nearest `y` (thesis §4.2.3: the model
     /// is set above the seat and sinks in): damped settling on the loading curves,
-    /// then Newton's method on the static forces. Returns the residual (N or N·m).
+    /// until the occupant is still or `max_settling_s` has passed, then Newton's
+    /// method on the static forces. Returns the residual (N or N·m).
     pub fn settle(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
+        self.settle_for(y, memory, max_settling_s, true)
+    }
+
+    /// `settle`, settling for the whole `settling_s` unless `until_still`.
+    fn settle_for(&self, y: &mut [f64], memory: &mut ContactMemory, settling_s: f64, until_still: bool) -> Result<f64, String> {
         let nv = self.n_dof();
         let mut integrator = Integrator::new(self);
         // Heavily damped joints (a user's damping factor) need a shorter step.
         let h = SETTLING_STEP_S.min(self.stable_rk4_step());
-        for _ in 0..(max_settling_s / h).ceil() as usize {
+        for _ in 0..(settling_s / h).ceil() as usize {
             integrator.step(self, y, h, |_| FloorInput::default(), true, memory, None);
             let bleed = (-RELAXATION_RATE_PER_S * h).exp();
             y[nv..2 * nv].iter_mut().for_each(|v| *v *= bleed);
-            if y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
+            if until_still && y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
                 break;
             }
         }
@@ -610,15 +616,25 @@ impl System {
     }
 
     /// `settle`, and when Newton's method stalls at a kink of the contact laws,
-    /// settle a little more from where it stopped and try again.
+    /// settle a little more from where it stopped and try again. A retry starts
+    /// at rest (Newton leaves no velocity), so it settles for its whole time:
+    /// stopping once still would stop at once. The state of the smallest
+    /// residual is kept, also when a later retry goes astray.
     pub fn settle_robustly(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
-        let mut residual = self.settle(y, memory, max_settling_s)?;
+        let mut best = (self.settle(y, memory, max_settling_s)?, y.to_vec(), memory.clone());
         for retry in 0..SETTLING_RETRIES {
-            if residual < STATIC_TOLERANCE_N {
-                return Ok(residual);
+            if best.0 < STATIC_TOLERANCE_N {
+                break;
             }
-            residual = self.settle(y, memory, 0.5 * 2f64.powi(retry as i32))?;
+            match self.settle_for(y, memory, 0.5 * 2f64.powi(retry as i32), false) {
+                Ok(residual) if residual < best.0 => best = (residual, y.to_vec(), memory.clone()),
+                Ok(_) => {}
+                Err(_) => break,
+            }
         }
+        let (residual, best_y, best_memory) = best;
+        y.copy_from_slice(&best_y);
+        *memory = best_memory;
         // Newton can stall on a kink of the piecewise-linear contact laws a few
         // millinewtons from equilibrium; that is at rest for any practical purpose.
         if residual < STALLED_ACCEPTABLE_N {

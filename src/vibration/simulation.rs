@@ -290,6 +290,8 @@ pub(crate) mod tests {
             Configuration { tissue: TissueFactors { spinal_rotational_damping: 10.0, ..TissueFactors::default() }, ..d.clone() },
             // Stiff buttocks sit high on the rigid seat: correcting the posture tips the occupant.
             Configuration { tissue: TissueFactors { buttocks_stiffness: 10.0, ..TissueFactors::default() }, ..d.clone() },
+            // Newton stalls 0.4 N from rest on the rigid seat: the retries must settle off the kink.
+            Configuration { tissue: TissueFactors { buttocks_depth_scale: 0.1, back_stiffness: 0.1, ..TissueFactors::default() }, ..d.clone() },
         ];
         for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
             for (i, config) in corners.iter().enumerate() {
