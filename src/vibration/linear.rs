@@ -209,9 +209,7 @@ mod tests {
         let reference = SeatedOccupant::new(&seat("rigid_seat.xml"), &config);
         let system = &sim.occupant.system;
         for &j in &sim.occupant.spine {
-            let b = &system.bushings[j];
-            let parent = b.parent.map_or(0.0, |p| system.pose(&sim.y, p).angle);
-            let deviation = system.pose(&sim.y, b.child).angle - parent - reference.system.bushings[j].neutral_angle;
+            let deviation = system.bend(&sim.y, j) - reference.system.bushings[j].neutral_angle;
             assert!(deviation.abs() < 2f64.to_radians(), "joint {j} bends {:.2} deg off the reference", deviation.to_degrees());
         }
     }

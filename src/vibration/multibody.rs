@@ -520,6 +520,12 @@ impl System {
         }
     }
 
+    /// Angle of bushing `j`'s child relative to its parent at state `y`.
+    pub fn bend(&self, y: &[f64], j: usize) -> f64 {
+        let b = &self.bushings[j];
+        self.pose(y, b.child).angle - b.parent.map_or(0.0, |p| self.pose(y, p).angle)
+    }
+
     /// Force and moment (about the floor origin) that the floor exerts on the
     /// bodies attached to it: fixed bodies and bushings to the floor.
     pub fn floor_reaction(&self, y: &[f64], dy: &[f64], input: &FloorInput, loads: &Loads) -> (Vec2, f64) {
@@ -621,7 +627,11 @@ impl System {
     /// stopping once still would stop at once. The state of the smallest
     /// residual is kept, also when a later retry goes astray.
     pub fn settle_robustly(&self, y: &mut [f64], memory: &mut ContactMemory, max_settling_s: f64) -> Result<f64, String> {
-        let mut best = (self.settle(y, memory, max_settling_s)?, y.to_vec(), memory.clone());
+        let residual = self.settle(y, memory, max_settling_s)?;
+        if residual < STATIC_TOLERANCE_N {
+            return Ok(residual);
+        }
+        let mut best = (residual, y.to_vec(), memory.clone());
         for retry in 0..SETTLING_RETRIES {
             if best.0 < STATIC_TOLERANCE_N {
                 break;

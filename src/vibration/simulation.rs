@@ -92,10 +92,7 @@ impl SeatedVibration {
             }
             let system = &mut occupant.system;
             for (&j, bend_ref) in occupant.spine.iter().zip(&reference) {
-                let b = &system.bushings[j];
-                let parent = b.parent.map_or(0.0, |p| system.pose(y, p).angle);
-                let bend = system.pose(y, b.child).angle - parent;
-                system.bushings[j].neutral_angle += bend_ref - bend;
+                system.bushings[j].neutral_angle += bend_ref - system.bend(y, j);
             }
         }
         let tipped = match occupant.system.settle_robustly(y, memory, SETTLING_S) {
