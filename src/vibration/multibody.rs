@@ -512,6 +512,14 @@ impl System {
         (on_seat + (1.0 - share) * (skin - on_seat).dot(&n) * n).y
     }
 
+    /// Position along surface `i` and penetration into it (negative when
+    /// apart) of the frame point `p` at state `y`.
+    pub fn on_surface(&self, y: &[f64], i: usize, p: Vec2) -> (f64, f64) {
+        let surface = &self.surfaces[i];
+        let rel = surface.body.map_or(p, |b| self.pose(y, b).local(p)) - surface.origin;
+        (rel.dot(&surface.tangent), -rel.dot(&surface.normal))
+    }
+
     /// Frame-axes pose of body `b` at state `y`.
     pub fn pose(&self, y: &[f64], b: usize) -> Pose {
         match self.dof[b] {

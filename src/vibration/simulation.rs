@@ -26,6 +26,8 @@ pub struct SeatedVibration {
     first_stage_ready: bool,
     /// The settled state.
     settled: Vec<f64>,
+    /// Where the pelvis settled: along the cushion and into it (m).
+    settled_pelvis_on_cushion: (f64, f64),
     /// Vertical pelvis and seat-surface accelerations at the start of the last
     /// step, from its first stage (for comfort metrics per internal step).
     pub pelvis_acc_z_at_step_start: f64,
@@ -40,6 +42,15 @@ pub struct SeatedVibration {
 const SETTLING_S: f64 = 3.0;
 /// Posture corrections: each shrinks the spine's deviation from the reference ~10×.
 const POSTURE_ITERATIONS: usize = 3;
+/// How much deeper than where it settled the pelvis may be in the cushion
+/// (m). No seat compresses that far beyond its static deflection under
+/// vibration: a pelvis that deep has crept along the cushion and past its
+/// edge, where no contact holds it (contacts act along the surfaces only).
+/// The model has no posture control, and an occupant without back support
+/// can creep that way under vibration.
+const SINKING_LIMIT_M: f64 = 0.1;
+/// Share of the occupant's weight the cushion carries at least once settled.
+const CUSHION_SHARE: f64 = 0.25;
 
 impl SeatedVibration {
     pub fn new(seat: &SeatData, config: &Configuration) -> Result<SeatedVibration, String> {
@@ -52,7 +63,9 @@ impl SeatedVibration {
         let integrator = Integrator::new(system);
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
         let stable_step_s = system.stable_rk4_step();
+        let settled_pelvis_on_cushion = Self::pelvis_on_cushion(&occupant, &y);
         let mut sim = SeatedVibration {
+            settled_pelvis_on_cushion,
             occupant,
             settled: y.clone(),
             y,
@@ -68,6 +81,7 @@ impl SeatedVibration {
             stable_step_s,
         };
         sim.update_outputs();
+        sim.check_seated()?;
         Ok(sim)
     }
 
@@ -128,7 +142,43 @@ impl SeatedVibration {
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
+        let (along, depth) = Self::pelvis_on_cushion(&self.occupant, &self.y);
+        let (settled_along, settled_depth) = self.settled_pelvis_on_cushion;
+        if depth - settled_depth > SINKING_LIMIT_M {
+            return Err(format!(
+                "the occupant fell through the seat: the pelvis is {:.0} mm deeper in the cushion than where it settled (limit {:.0} mm), \
+                 {:.0} mm along it, past the cushion's edge where no contact holds it (the model has no posture control to stop it creeping there)",
+                1e3 * (depth - settled_depth),
+                1e3 * SINKING_LIMIT_M,
+                1e3 * (along - settled_along)
+            ));
+        }
         self.input = at(h);
+        Ok(())
+    }
+
+    /// Position along the cushion and penetration into it of the pelvis's
+    /// centre of mass at state `y`.
+    fn pelvis_on_cushion(occupant: &SeatedOccupant, y: &[f64]) -> (f64, f64) {
+        let system = &occupant.system;
+        let cushion = system.contacts[occupant.ischial_tuberosity].surface;
+        system.on_surface(y, cushion, system.pose(y, occupant.pelvis).position)
+    }
+
+    /// Refuse a settled state (outputs evaluated) in which the cushion does
+    /// not carry the occupant: a seat pan on a suspension far too soft for the
+    /// occupant's weight sinks away, and the occupant comes to rest elsewhere.
+    fn check_seated(&self) -> Result<(), String> {
+        let system = &self.occupant.system;
+        let cushion = system.contacts[self.occupant.ischial_tuberosity].surface;
+        let (carried, weight) = (self.surface_force(cushion).norm(), self.occupant.occupant_mass_kg * system.gravity_m_per_s2);
+        if carried < CUSHION_SHARE * weight {
+            return Err(format!(
+                "after settling the cushion carries {carried:.0} N of the occupant's {weight:.0} N weight (less than {:.0} %): the seat does not \
+                 hold the occupant (a seat pan on a suspension too soft for the occupant's weight sinks away beneath it)",
+                100.0 * CUSHION_SHARE
+            ));
+        }
         Ok(())
     }
 
@@ -296,6 +346,35 @@ pub(crate) mod tests {
                 assert!(sim.settling_residual_n < 0.07, "{name} corner {i}: {}", sim.settling_residual_n);
             }
         }
+    }
+
+    /// An occupant that creeps off the cushion ends the step with a message
+    /// instead of running away: with the car seat's backrest 0.35 rad more
+    /// upright the occupant sits without back support, and the 0.4 g sweep
+    /// walks it back along the cushion into the gap before the backrest (it
+    /// used to fall through and run on to 1e8 m/s²). A seat pan on a spring
+    /// far too soft for the occupant is refused when it settles.
+    #[test]
+    fn a_seat_that_no_longer_holds_the_occupant_is_reported() {
+        let soft = Configuration { suspension: Some((100.0, 0.0)), ..Configuration::default() };
+        let refused = SeatedVibration::new(&seat("standard_car_seat.xml"), &soft).unwrap_err();
+        assert!(refused.contains("the cushion carries 0 N"), "{refused}");
+        let config = Configuration { backrest_angle_change_rad: -0.35, ..Configuration::default() };
+        let mut sim = SeatedVibration::new(&seat("standard_car_seat.xml"), &config).unwrap();
+        let h = sim.stable_step();
+        let mut t: f64 = 0.0;
+        let error = loop {
+            let phase = 2.0 * std::f64::consts::PI * (0.5 * t + 14.5 * t * t / 120.0);
+            let input = FloorInput { acc: Vec2::new(0.0, 3.3 * phase.sin()), pitch_acc: 0.0 };
+            if let Err(e) = sim.step(h, input, FloorInput::default()) {
+                break e;
+            }
+            sim.update_outputs();
+            assert!(sim.head_acceleration().norm() < 100.0, "head {} m/s² at {t} s", sim.head_acceleration().norm());
+            t += h;
+            assert!(t < 15.0, "the occupant still sits after {t} s");
+        };
+        assert!(t > 3.0 && error.contains("fell through the seat"), "{t} s: {error}");
     }
 
     #[test]
