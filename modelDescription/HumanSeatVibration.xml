@@ -72,7 +72,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: a call succeeded with a remark"/>
-    <Category name="logStatusDiscard" description="A step could not be completed and was rolled back"/>
+    <Category name="logStatusDiscard" description="A step could not be completed and was rolled back; always reported"/>
     <Category name="logStatusError" description="A call was refused or failed; always reported"/>
     <Category name="logStatusFatal" description="The instance is unusable; always reported"/>
     <Category name="logCalls" description="Trace of every FMI function call with its arguments"/>

@@ -87,7 +87,7 @@ it, NaN or infinity is refused with fmi2Error and a log message naming the varia
 <h2>Log categories</h2>
 <ul>
 {categories}</ul>
-<p>Errors and fatal errors are always reported; the other categories follow
+<p>Discarded steps, errors and fatal errors are always reported; the other categories follow
 <code>fmi2SetDebugLogging</code> (all on or off with the <code>loggingOn</code> flag of
 <code>fmi2Instantiate</code>).</p>
 </body>

@@ -6,7 +6,7 @@ use std::ffi::{c_int, CString};
 /// The log categories declared in modelDescription.xml: `(name, description)`.
 pub const CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Warnings: a call succeeded with a remark"),
-    ("logStatusDiscard", "A step could not be completed and was rolled back"),
+    ("logStatusDiscard", "A step could not be completed and was rolled back; always reported"),
     ("logStatusError", "A call was refused or failed; always reported"),
     ("logStatusFatal", "The instance is unusable; always reported"),
     ("logCalls", "Trace of every FMI function call with its arguments"),
@@ -74,11 +74,11 @@ impl Log {
             .is_some_and(|i| self.enabled[i])
     }
 
-    /// Errors and fatal errors are always reported: an importer must be able to
-    /// tell why a call failed even with debug logging off.
+    /// Discards, errors and fatal errors are always reported: an importer must
+    /// be able to tell why a step or a call failed even with debug logging off.
     pub fn message(&self, status: Status, message: &str) {
         let category = category_for(status);
-        if status >= Status::Error || self.is_enabled(category) {
+        if matches!(status, Status::Discard | Status::Error | Status::Fatal) || self.is_enabled(category) {
             self.emit(status, category, message);
         }
     }

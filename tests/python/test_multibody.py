@@ -47,6 +47,19 @@ def sweep():
     return reference_sweep()
 
 
+def test_an_occupant_falling_through_the_seat_ends_the_run_with_the_reason(vibration_fmu, sweep):
+    """The car seat with its backrest 0.35 rad more upright leaves the occupant without back
+    support; the reference sweep walks it back off the cushion. The step that finds it fallen
+    is discarded with the reason logged, debug logging off."""
+    messages = []
+    with pytest.raises(Exception):
+        simulate_fmu(vibration_fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS["standard"],
+                                                  "seat.backrest.angle_change": -0.35},
+                     input=sweep, output=["head.acc_z"], stop_time=60.0, output_interval=0.005,
+                     logger=lambda component, instance, status, category, message: messages.append((status, message.decode())))
+    assert any(status == 2 and "fell through the seat" in message for status, message in messages), messages
+
+
 def shake(fmu, seat, signal):
     t = signal["time"]
     names = ["pelvis.acc_z", "head.acc_z", "spine.L3L4.force_z"]
