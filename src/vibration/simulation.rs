@@ -161,17 +161,20 @@ impl SeatedVibration {
     /// centre of mass at state `y`.
     fn pelvis_on_cushion(occupant: &SeatedOccupant, y: &[f64]) -> (f64, f64) {
         let system = &occupant.system;
-        let cushion = system.contacts[occupant.ischial_tuberosity].surface;
-        system.on_surface(y, cushion, system.pose(y, occupant.pelvis).position)
+        system.on_surface(y, Self::cushion_surface(occupant), system.pose(y, occupant.pelvis).position)
+    }
+
+    /// The cushion's surface: the one under the ischial tuberosities.
+    fn cushion_surface(occupant: &SeatedOccupant) -> usize {
+        occupant.system.contacts[occupant.ischial_tuberosity].surface
     }
 
     /// Refuse a settled state (outputs evaluated) in which the cushion does
     /// not carry the occupant: a seat pan on a suspension far too soft for the
     /// occupant's weight sinks away, and the occupant comes to rest elsewhere.
     fn check_seated(&self) -> Result<(), String> {
-        let system = &self.occupant.system;
-        let cushion = system.contacts[self.occupant.ischial_tuberosity].surface;
-        let (carried, weight) = (self.surface_force(cushion).norm(), self.occupant.occupant_mass_kg * system.gravity_m_per_s2);
+        let carried = self.surface_force(Self::cushion_surface(&self.occupant)).norm();
+        let weight = self.occupant.occupant_mass_kg * self.occupant.system.gravity_m_per_s2;
         if carried < CUSHION_SHARE * weight {
             return Err(format!(
                 "after settling the cushion carries {carried:.0} N of the occupant's {weight:.0} N weight (less than {:.0} %): the seat does not \
