@@ -229,7 +229,7 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
         "Gravitational acceleration (enters the static seat force)", "standard gravity, rounded to 9.81 m/s2"),
     parameter!(9, "solver.max_step", Fixed, "s", [1.0e-5, 0.01], 1.0e-3, max_step_s,
         "Largest internal integration step (the model may take smaller ones for accuracy)",
-        "RK4 truncation for a 15 Hz input at 1 ms, (omega h)^4/120 = 7e-7; checked by `seatcomfort demo` and tests/python/test_fmpy.py"),
+        "analytical occupant: RK4 truncation for a 15 Hz input at 1 ms, (omega h)^4/120 = 7e-7; checked by `seatcomfort demo` and tests/python/test_fmpy.py; the multibody occupant steps at most 1.8/omega of its fastest mode (0.55 ms)"),
     Variable {
         name: "floor.acc_z",
         value_reference: VR_FLOOR_ACC_Z,
@@ -436,8 +436,9 @@ impl FmuModel for HumanSeatVibration {
         if let Some(sim) = self.multibody.as_mut() {
             let rate = FloorInput { acc: Vec2::new(rates.rate(VR_FLOOR_ACC_X), rates.rate(VR_FLOOR_ACC_Z)), pitch_acc: rates.rate(VR_FLOOR_PITCH_ACC) };
             sim.step(h, input, rate).map_err(ModelError::Discard)?;
-            self.comfort.sample(start, sim.seat_surface_acc_z_at_step_start, input.acc.y);
-            self.pelvis_comfort.sample(start, sim.pelvis_acc_z_at_step_start, input.acc.y);
+            let (middle, floor_middle) = (start + 0.5 * h, input.acc.y + 0.5 * h * rate.acc.y);
+            self.comfort.sample(middle, sim.seat_surface_acc_z_mid_step, floor_middle);
+            self.pelvis_comfort.sample(middle, sim.pelvis_acc_z_mid_step, floor_middle);
             return Ok(());
         }
         // The analytical occupant has no modelled interface: both follow the pelvis.
@@ -453,7 +454,7 @@ impl FmuModel for HumanSeatVibration {
     }
 
     /// Outputs at the inputs as set now (the accelerations feel the floor's
-    /// at once); the evaluation then serves the next step's first stage.
+    /// at once).
     fn update_outputs(&mut self) {
         let input = self.floor_input();
         if let Some(sim) = self.multibody.as_mut() {

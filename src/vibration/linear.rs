@@ -13,6 +13,7 @@ use super::occupant::body_region;
 use super::planar::Vec2;
 use super::simulation::SeatedVibration;
 use nalgebra::{Complex, DMatrix, DVector};
+use std::ops::Range;
 
 /// Perturbations of the central differences: positions and angles, velocities.
 const POSITION_STEP: f64 = 1e-7;
@@ -42,6 +43,22 @@ fn small_amplitude(settled: &SeatedVibration) -> SeatedVibration {
 const UNLIMITED_FRICTION: f64 = 1e9;
 /// Far beyond `POSITION_STEP`, far below any motion of interest.
 const UNLOADING_MARGIN_M: f64 = 1e-6;
+
+/// Central differences of `f` at `x` in the components `columns` of `x`, each
+/// perturbed by `dx(j)`: column `k` of the result is `∂f/∂x_{columns.start + k}`.
+pub(crate) fn central_differences(x: &[f64], columns: Range<usize>, dx: impl Fn(usize) -> f64, mut f: impl FnMut(&[f64]) -> Vec<f64>) -> DMatrix<f64> {
+    let derivatives: Vec<Vec<f64>> = columns
+        .map(|j| {
+            let h = dx(j);
+            let (mut plus, mut minus) = (x.to_vec(), x.to_vec());
+            plus[j] += h;
+            minus[j] -= h;
+            let (up, down) = (f(&plus), f(&minus));
+            up.iter().zip(&down).map(|(u, d)| (u - d) / (2.0 * h)).collect()
+        })
+        .collect();
+    DMatrix::from_fn(derivatives.first().map_or(0, Vec::len), derivatives.len(), |i, k| derivatives[k][i])
+}
 
 /// `ẋ = A x + b a_z` for the bodies' positions and velocities `x` (floor
 /// axes), driven by the floor's vertical acceleration `a_z`.
@@ -74,17 +91,8 @@ impl Linearized {
             system.derivative(y, &input, Hysteresis::Active(&settled.memory), &mut dy, &mut loads);
             dy
         };
-        let mut a = DMatrix::zeros(n, n);
-        for j in 0..n {
-            let h = if j < n_dof { POSITION_STEP } else { VELOCITY_STEP };
-            let (mut plus, mut minus) = (settled.y.clone(), settled.y.clone());
-            plus[j] += h;
-            minus[j] -= h;
-            let (up, down) = (derivative(&plus, 0.0), derivative(&minus, 0.0));
-            for i in 0..n {
-                a[(i, j)] = (up[i] - down[i]) / (2.0 * h);
-            }
-        }
+        let step = |j| if j < n_dof { POSITION_STEP } else { VELOCITY_STEP };
+        let a = central_differences(&settled.y, 0..n, step, |y| derivative(y, 0.0)[..n].to_vec());
         // The equations are linear in the floor's acceleration.
         let (at_rest, driven) = (derivative(&settled.y, 0.0), derivative(&settled.y, 1.0));
         let b = DVector::from_iterator(n, (0..n).map(|i| driven[i] - at_rest[i]));
@@ -184,6 +192,7 @@ impl Linearized {
 mod tests {
     use super::*;
     use crate::vibration::simulation::tests::settled;
+    use crate::vibration::verlet::Verlet;
 
     #[test]
     fn the_settled_occupant_is_stable_and_follows_the_floor_at_low_frequency() {
@@ -255,21 +264,32 @@ mod tests {
         }
     }
 
-    /// RK4's amplification factor at `z = λh`.
-    fn rk4_amplification(z: Complex<f64>) -> f64 {
-        (1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0).norm()
+    /// Spectral radius of one integrator step at `h` about the small-amplitude
+    /// settled state: central differences of the step's map in the positions
+    /// and velocities.
+    fn step_amplification(settled: &SeatedVibration, h: f64) -> f64 {
+        let sim = small_amplitude(settled);
+        let system = &sim.occupant.system;
+        let (nv, n) = (system.n_dof(), 2 * system.n_dof());
+        let mut verlet = Verlet::new(system, &sim.y, &sim.memory).unwrap();
+        let step = |y: &[f64]| {
+            let (mut y, mut memory) = (y.to_vec(), sim.memory.clone());
+            verlet.step(system, &mut y, h, |_| FloorInput::default(), &mut memory).unwrap();
+            y[..n].to_vec()
+        };
+        let map = central_differences(&sim.y, 0..n, |j| if j < nv { POSITION_STEP } else { VELOCITY_STEP }, step);
+        map.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max)
     }
 
     /// The time step `SeatedVibration` takes from its per-joint estimate keeps
-    /// every small-amplitude mode inside RK4's stability region.
+    /// every small-amplitude mode stable.
     #[test]
-    fn the_stable_step_keeps_every_mode_inside_rk4s_stability_region() {
+    fn the_stable_step_keeps_every_mode_stable() {
         for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
             let sim = settled(name);
-            let linear = Linearized::of(&sim);
             let h = sim.stable_step();
-            let worst = linear.eigenvalues().into_iter().map(|l| rk4_amplification(l * h)).fold(0.0, f64::max);
-            assert!(worst <= 1.0, "{name}: |R(λh)| up to {worst} at h = {h} s");
+            let worst = step_amplification(&sim, h);
+            assert!(worst <= 1.0, "{name}: spectral radius {worst} at h = {h} s");
         }
     }
 

@@ -8,3 +8,4 @@ pub mod occupant;
 pub mod planar;
 pub mod seat;
 pub mod simulation;
+pub mod verlet;

@@ -572,32 +572,28 @@ const SETTLING_STEP_S: f64 = 2.5e-4;
 /// Classical RK4 is stable to `|λ h| ≈ 2.6–2.8`; the margin covers what the
 /// per-bushing estimate leaves out (lever arms, contact): the reference
 /// occupant's linearization at rest (`vibration::linear`) leaves RK4 stable
-/// up to 2.11/ω (0.81 ms) on both seats, and it is run at 1.9/ω, 10 % below.
+/// up to 2.11/ω (0.81 ms) on both seats, and settling runs at 1.9/ω at most, 10 % below.
 const RK4_STABLE: f64 = 1.9;
-
 impl System {
+    /// Per bushing and axis: the undamped frequency `ω` (rad/s) and decay rate
+    /// `σ` (1/s) of its fastest mode, the two bodies moving against each other
+    /// (a chain of equal joints doubles stiffness and damping for its highest mode).
+    fn bushing_modes(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.bushings.iter().flat_map(|b| {
+            let inv_mass = 1.0 / self.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].mass_kg);
+            let inv_inertia = 1.0 / self.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].inertia_kg_m2);
+            (0..3).map(move |i| {
+                let inv = if i < 2 { inv_mass } else { inv_inertia };
+                ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv)
+            })
+        })
+    }
+
     /// The largest step RK4 stays stable with: `|λ h|` within its stability
     /// region for the fastest bushing mode, whose eigenvalue has modulus `ω` when
-    /// underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal joints
-    /// doubles stiffness and damping for its highest mode).
+    /// underdamped and `σ + √(σ² − ω²)` when overdamped.
     pub fn stable_rk4_step(&self) -> f64 {
-        let fastest = self
-            .bushings
-            .iter()
-            .flat_map(|b| {
-                let inv_mass = 1.0 / self.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].mass_kg);
-                let inv_inertia = 1.0 / self.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].inertia_kg_m2);
-                (0..3).map(move |i| {
-                    let inv = if i < 2 { inv_mass } else { inv_inertia };
-                    let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
-                    if sigma > omega {
-                        sigma + (sigma * sigma - omega * omega).sqrt()
-                    } else {
-                        omega
-                    }
-                })
-            })
-            .fold(0.0, f64::max);
+        let fastest = self.bushing_modes().map(|(omega, sigma)| if sigma > omega { sigma + (sigma * sigma - omega * omega).sqrt() } else { omega }).fold(0.0, f64::max);
         RK4_STABLE / fastest
     }
 
@@ -612,11 +608,11 @@ impl System {
     /// `settle`, settling for the whole `settling_s` unless `until_still`.
     fn settle_for(&self, y: &mut [f64], memory: &mut ContactMemory, settling_s: f64, until_still: bool) -> Result<f64, String> {
         let nv = self.n_dof();
-        let mut integrator = Integrator::new(self);
+        let mut integrator = Rk4::new(self);
         // Heavily damped joints (a user's damping factor) need a shorter step.
         let h = SETTLING_STEP_S.min(self.stable_rk4_step());
         for _ in 0..(settling_s / h).ceil() as usize {
-            integrator.step(self, y, h, |_| FloorInput::default(), true, memory, None);
+            integrator.settling_step(self, y, h, memory);
             let bleed = (-RELAXATION_RATE_PER_S * h).exp();
             y[nv..2 * nv].iter_mut().for_each(|v| *v *= bleed);
             if until_still && y[nv..2 * nv].iter().all(|v| v.abs() < 1e-3) {
@@ -732,70 +728,40 @@ impl System {
     }
 }
 
-fn mode(settling: bool, m: &ContactMemory) -> Hysteresis<'_> {
-    if settling {
-        Hysteresis::Settling(m)
-    } else {
-        Hysteresis::Active(m)
-    }
-}
-
-/// Classical Runge–Kutta on a `System`, with buffers kept between steps.
+/// Classical Runge–Kutta on a `System` while it settles, with buffers kept between steps.
 #[derive(Clone, Debug)]
-pub struct Integrator {
+pub struct Rk4 {
     k: [Vec<f64>; 4],
     stage: Vec<f64>,
     pub loads: Loads,
-    /// Kinematics of the state the last step started from.
-    start: Kinematics,
 }
 
-impl Integrator {
-    pub fn new(system: &System) -> Integrator {
+impl Rk4 {
+    pub fn new(system: &System) -> Rk4 {
         let n = system.n_state();
-        Integrator { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads(), start: Kinematics::default() }
+        Rk4 { k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]], stage: vec![0.0; n], loads: system.new_loads() }
     }
 
-    /// `dy/dt` and kinematics at the state the last step started from.
-    pub fn first_stage(&self) -> (&[f64], &Kinematics) {
-        (&self.k[0], &self.start)
-    }
-
-    /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`. The
-    /// first stage, at the state the last step ended in, also updates the
-    /// contact memory, so no extra evaluation is spent on it; `first` is that
-    /// stage if the caller has evaluated it already (`dy/dt` and loads at `y`,
-    /// `input(0)` and `memory`), and its kinematics are taken from those loads.
-    #[allow(clippy::too_many_arguments)]
-    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, settling: bool, memory: &mut ContactMemory, first: Option<(&[f64], &mut Loads)>) {
+    /// Advance `y` by `h` on a resting floor, on the contacts' loading curves;
+    /// the first stage also updates the contact memory.
+    pub fn settling_step(&mut self, system: &System, y: &mut [f64], h: f64, memory: &mut ContactMemory) {
         let [k1, k2, k3, k4] = &mut self.k;
-        let first_loads = match first {
-            Some((dy, loads)) => {
-                k1.copy_from_slice(dy);
-                loads
-            }
-            None => {
-                system.derivative(y, &input(0.0), mode(settling, memory), k1, &mut self.loads);
-                &mut self.loads
-            }
-        };
-        // Keep the first stage's kinematics; the buffers swapped into the loads
-        // are scratch that the next evaluation overwrites (no copy, no allocation).
-        std::mem::swap(&mut self.start, &mut first_loads.kinematics);
-        system.remember(first_loads, memory);
-        let hysteresis = mode(settling, memory);
+        let floor = FloorInput::default();
+        system.derivative(y, &floor, Hysteresis::Settling(memory), k1, &mut self.loads);
+        system.remember(&self.loads, memory);
+        let hysteresis = Hysteresis::Settling(memory);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k1.iter())) {
             *s = yi + 0.5 * h * ki;
         }
-        system.derivative(&self.stage, &input(0.5 * h), hysteresis, k2, &mut self.loads);
+        system.derivative(&self.stage, &floor, hysteresis, k2, &mut self.loads);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k2.iter())) {
             *s = yi + 0.5 * h * ki;
         }
-        system.derivative(&self.stage, &input(0.5 * h), hysteresis, k3, &mut self.loads);
+        system.derivative(&self.stage, &floor, hysteresis, k3, &mut self.loads);
         for (s, (yi, ki)) in self.stage.iter_mut().zip(y.iter().zip(k3.iter())) {
             *s = yi + h * ki;
         }
-        system.derivative(&self.stage, &input(h), hysteresis, k4, &mut self.loads);
+        system.derivative(&self.stage, &floor, hysteresis, k4, &mut self.loads);
         for (i, yi) in y.iter_mut().enumerate() {
             *yi += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }

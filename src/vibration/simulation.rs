@@ -2,10 +2,11 @@
 //! seat, then integrate under floor motion and report what the accelerometers,
 //! the spine and the seat mounting see.
 
-use super::multibody::{ContactMemory, FloorInput, Hysteresis, Integrator, Loads, STALLED_ACCEPTABLE_N};
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Loads, STALLED_ACCEPTABLE_N};
 use super::occupant::{Configuration, SeatedOccupant};
 use super::planar::Vec2;
 use super::seat::SeatData;
+use super::verlet::Verlet;
 use std::sync::Arc;
 
 #[derive(Clone, Debug)]
@@ -18,24 +19,20 @@ pub struct SeatedVibration {
     pub memory: ContactMemory,
     /// Floor input at the current time.
     pub input: FloorInput,
-    integrator: Integrator,
+    integrator: Verlet,
+    /// `dy/dt` and loads at the current state, for outputs (`update_outputs`).
     dy: Vec<f64>,
     loads: Loads,
-    /// `dy` and `loads` were evaluated at the current `y`, `input` and
-    /// `memory` (by `update_outputs`): the next step's first stage.
-    first_stage_ready: bool,
     /// The settled state.
     settled: Vec<f64>,
     /// Where the pelvis settled: along the cushion and into it (m).
     settled_pelvis_on_cushion: (f64, f64),
-    /// Vertical pelvis and seat-surface accelerations at the start of the last
-    /// step, from its first stage (for comfort metrics per internal step).
-    pub pelvis_acc_z_at_step_start: f64,
-    pub seat_surface_acc_z_at_step_start: f64,
+    /// Vertical pelvis and seat-surface accelerations in the middle of the
+    /// last step, as the step applied them (for comfort metrics per internal step).
+    pub pelvis_acc_z_mid_step: f64,
+    pub seat_surface_acc_z_mid_step: f64,
     /// Largest static residual force after settling (N).
     pub settling_residual_n: f64,
-    /// See `System::stable_rk4_step`; fixed once the model is built.
-    stable_step_s: f64,
 }
 
 /// Settling time allowed before Newton's method takes over (s).
@@ -60,9 +57,8 @@ impl SeatedVibration {
         let settling_residual_n = Self::hold_posture(&mut occupant, &mut y, &mut memory)?;
         let occupant = Arc::new(occupant);
         let system = &occupant.system;
-        let integrator = Integrator::new(system);
+        let integrator = Verlet::new(system, &y, &memory)?;
         let (dy, loads) = (vec![0.0; system.n_state()], system.new_loads());
-        let stable_step_s = system.stable_rk4_step();
         let settled_pelvis_on_cushion = Self::pelvis_on_cushion(&occupant, &y);
         let mut sim = SeatedVibration {
             settled_pelvis_on_cushion,
@@ -74,11 +70,9 @@ impl SeatedVibration {
             integrator,
             dy,
             loads,
-            first_stage_ready: false,
-            pelvis_acc_z_at_step_start: 0.0,
-            seat_surface_acc_z_at_step_start: 0.0,
+            pelvis_acc_z_mid_step: 0.0,
+            seat_surface_acc_z_mid_step: 0.0,
             settling_residual_n,
-            stable_step_s,
         };
         sim.update_outputs();
         sim.check_seated()?;
@@ -122,23 +116,20 @@ impl SeatedVibration {
         Ok(residual)
     }
 
-    /// The largest step RK4 stays stable with (asked at every communication step).
+    /// The largest step the integrator stays stable with (asked at every communication step).
     pub fn stable_step(&self) -> f64 {
-        self.stable_step_s
+        self.integrator.stable_step()
     }
 
     /// Advance by `h` with the floor input `input + rate·τ`.
     pub fn step(&mut self, h: f64, input: FloorInput, rate: FloorInput) -> Result<(), String> {
         let at = |tau: f64| FloorInput { acc: input.acc + tau * rate.acc, pitch_acc: input.pitch_acc + tau * rate.pitch_acc };
         let system = &self.occupant.system;
-        let pitch_rate = self.y[2 * system.n_dof() + 1];
-        // The output evaluation at this state is the first stage, unless the input moved since.
-        let first = (self.first_stage_ready && input == self.input).then_some((&self.dy[..], &mut self.loads));
-        self.first_stage_ready = false;
-        self.integrator.step(system, &mut self.y, h, at, false, &mut self.memory, first);
-        let (k1, start) = self.integrator.first_stage();
-        self.pelvis_acc_z_at_step_start = system.point_acceleration_in(start, pitch_rate, k1, &input, self.occupant.pelvis, Vec2::zeros()).y;
-        self.seat_surface_acc_z_at_step_start = system.interface_acceleration_z(start, pitch_rate, k1, &input, self.occupant.ischial_tuberosity, &self.memory.d_max);
+        self.integrator.step(system, &mut self.y, h, at, &mut self.memory)?;
+        let (middle, mean, loads) = self.integrator.middle();
+        let (k, pitch_rate, floor) = (loads.kinematics(), middle[2 * system.n_dof() + 1], at(0.5 * h));
+        self.pelvis_acc_z_mid_step = system.point_acceleration_in(k, pitch_rate, mean, &floor, self.occupant.pelvis, Vec2::zeros()).y;
+        self.seat_surface_acc_z_mid_step = system.interface_acceleration_z(k, pitch_rate, mean, &floor, self.occupant.ischial_tuberosity, &self.memory.d_max);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!("the multibody state became non-finite (component {i})"));
         }
@@ -190,7 +181,6 @@ impl SeatedVibration {
     pub fn update_outputs(&mut self) {
         let system = &self.occupant.system;
         system.derivative(&self.y, &self.input, Hysteresis::Active(&self.memory), &mut self.dy, &mut self.loads);
-        self.first_stage_ready = true;
     }
 
 
@@ -420,8 +410,8 @@ pub(crate) mod tests {
         assert!(copy.load_state(&saved[1..]).is_err());
     }
 
-    /// A step after an output evaluation takes its first stage from it; with
-    /// the input unchanged that is the same evaluation, so the motion is too.
+    /// An output evaluation between steps leaves the motion and the contact
+    /// memory as they were.
     #[test]
     fn reading_outputs_between_steps_does_not_change_the_motion() {
         let mut read = settled("standard_car_seat.xml");

@@ -1,0 +1,229 @@
+//! The integrator of the vibrating occupant: Störmer–Verlet (drift half a
+//! step, one evaluation, kick, drift half a step) with the damping forces at
+//! the step's mean velocity.
+//!
+//! Left explicit, the damping would see the velocity of the step's start: for
+//! a 600 N·s/m spinal damper that acts as about −0.1 kg of mass per joint, a
+//! first-order error, and the heavily damped spinal modes would limit the
+//! step. Taken at the mean velocity (the trapezoidal rule on the
+//! velocity-dependent forces) the method is second order and stable up to
+//! `h ω = 2` for the fastest undamped mode, whatever the damping. The kick
+//! then solves `(M + h/2 C) Δv = h F`, with the damping matrix `C` of the
+//! state the integrator was built for (the settled occupant): vibration moves
+//! the joints' axes by small angles, and what `C` misses of the present state
+//! stays explicit.
+
+use super::linear::central_differences;
+use super::multibody::{ContactMemory, FloorInput, Hysteresis, Loads, System};
+use nalgebra::DMatrix;
+use std::sync::Arc;
+
+/// Perturbations of the central differences: positions and angles, velocities.
+const POSITION_STEP: f64 = 1e-7;
+const VELOCITY_STEP: f64 = 1e-5;
+
+/// The method is stable to `h ω = 2`; it is run at 1.8/ω for the fastest
+/// frequency of the settled occupant, 10 % below, a margin for contacts that
+/// stiffen as they compress further and for joints that turn.
+const STABLE_H_OMEGA: f64 = 1.8;
+
+/// The settled occupant's damping: the matrix `C` (symmetric) beside the
+/// masses `M`, with an order of the velocities that keeps the factors of
+/// `M + h/2 C` as sparse as the joints and contacts that couple the bodies.
+#[derive(Debug)]
+struct Damping {
+    mass: Vec<f64>,
+    matrix: DMatrix<f64>,
+    order: Vec<usize>,
+}
+
+/// `L Lᵀ = M + h/2 C` in `Damping::order`, `L` stored by columns without the
+/// entries the coupling leaves zero.
+#[derive(Debug)]
+struct KickFactor {
+    h: f64,
+    /// `1/L_kk`: the solve multiplies, as a division would hold up every
+    /// column that waits for it.
+    inverse_diagonal: Vec<f64>,
+    column_start: Vec<usize>,
+    rows: Vec<usize>,
+    values: Vec<f64>,
+}
+
+/// Central differences of the accelerations of `system` at state `y` in the
+/// positions (`offset` 0) or the velocities (`offset` n_dof).
+fn acceleration_jacobian(system: &System, y: &[f64], memory: &ContactMemory, offset: usize, dx: f64) -> DMatrix<f64> {
+    let nv = system.n_dof();
+    let mut loads = system.new_loads();
+    let acceleration = |y: &[f64]| {
+        let mut dy = vec![0.0; y.len()];
+        system.derivative(y, &FloorInput::default(), Hysteresis::Active(memory), &mut dy, &mut loads);
+        dy[nv..2 * nv].to_vec()
+    };
+    central_differences(y, offset..offset + nv, |_| dx, acceleration)
+}
+
+impl Damping {
+    /// Damping of `system` at state `y`, made symmetric (the part friction
+    /// and Coriolis forces add out of symmetry stays explicit).
+    fn of(system: &System, y: &[f64], memory: &ContactMemory) -> Damping {
+        let mass: Vec<f64> = system.bodies.iter().enumerate().filter(|(b, _)| system.dof_of(*b).is_some()).flat_map(|(_, body)| [body.mass_kg, body.mass_kg, body.inertia_kg_m2]).collect();
+        // C = −M ∂a/∂v.
+        let mut matrix = -acceleration_jacobian(system, y, memory, system.n_dof(), VELOCITY_STEP);
+        for (i, m) in mass.iter().enumerate() {
+            matrix.row_mut(i).scale_mut(*m);
+        }
+        let matrix = (&matrix + matrix.transpose()) * 0.5;
+        let order = minimum_degree_order(&matrix);
+        Damping { mass, matrix, order }
+    }
+
+    /// The factor for step `h`; `None` if `M + h/2 C` is not positive definite.
+    fn factor(&self, h: f64) -> Option<KickFactor> {
+        let n = self.mass.len();
+        let p = &self.order;
+        let w = DMatrix::from_fn(n, n, |i, j| 0.5 * h * self.matrix[(p[i], p[j])] + if i == j { self.mass[p[i]] } else { 0.0 });
+        let l = w.cholesky()?.unpack();
+        let mut factor = KickFactor { h, inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(), column_start: vec![0], rows: Vec::new(), values: Vec::new() };
+        for k in 0..n {
+            for i in (k + 1..n).filter(|&i| l[(i, k)] != 0.0) {
+                factor.rows.push(i);
+                factor.values.push(l[(i, k)]);
+            }
+            factor.column_start.push(factor.rows.len());
+        }
+        Some(factor)
+    }
+}
+
+/// Greedy minimum degree on the graph of `matrix`'s nonzeros: the next
+/// velocity eliminated is the one with the fewest neighbours left, its
+/// neighbours then joined (the fill its elimination makes).
+fn minimum_degree_order(matrix: &DMatrix<f64>) -> Vec<usize> {
+    let n = matrix.nrows();
+    let mut neighbours: Vec<std::collections::BTreeSet<usize>> = (0..n).map(|i| (0..n).filter(|&j| j != i && matrix[(i, j)] != 0.0).collect()).collect();
+    let mut left: Vec<usize> = (0..n).collect();
+    let mut order = Vec::with_capacity(n);
+    while let Some(at) = (0..left.len()).min_by_key(|&k| (neighbours[left[k]].len(), left[k])) {
+        let v = left.swap_remove(at);
+        let joined: Vec<usize> = neighbours[v].iter().copied().collect();
+        for &a in &joined {
+            neighbours[a].remove(&v);
+            neighbours[a].extend(joined.iter().copied().filter(|&b| b != a));
+        }
+        order.push(v);
+    }
+    order
+}
+
+impl KickFactor {
+    /// Solve `L Lᵀ x = b` in place.
+    fn solve(&self, b: &mut [f64]) {
+        for k in 0..b.len() {
+            b[k] *= self.inverse_diagonal[k];
+            for e in self.column_start[k]..self.column_start[k + 1] {
+                b[self.rows[e]] -= self.values[e] * b[k];
+            }
+        }
+        for k in (0..b.len()).rev() {
+            let sum: f64 = (self.column_start[k]..self.column_start[k + 1]).map(|e| self.values[e] * b[self.rows[e]]).sum();
+            b[k] = (b[k] - sum) * self.inverse_diagonal[k];
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Verlet {
+    damping: Arc<Damping>,
+    /// Factors for the last two step sizes: a communication step is full
+    /// steps and one shorter last step.
+    factors: Vec<Arc<KickFactor>>,
+    stable_step_s: f64,
+    /// The state at the middle of the last step (velocities of its start).
+    middle: Vec<f64>,
+    /// `dy/dt` at `middle`, its accelerations replaced by the step's mean
+    /// acceleration `Δv/h` (what the step applied).
+    mean: Vec<f64>,
+    /// The kick's right-hand side and solution, in `Damping::order`.
+    kick: Vec<f64>,
+    pub loads: Loads,
+}
+
+impl Verlet {
+    /// An integrator with the damping and fastest frequency of `system` at
+    /// state `y` and contact memory `memory`.
+    pub fn new(system: &System, y: &[f64], memory: &ContactMemory) -> Result<Verlet, String> {
+        // ω² is the largest |λ| of ∂a/∂q.
+        let stiffness = acceleration_jacobian(system, y, memory, 0, POSITION_STEP);
+        let fastest = stiffness.complex_eigenvalues().iter().map(|l| l.norm().sqrt()).fold(0.0, f64::max);
+        let mut verlet = Verlet {
+            damping: Arc::new(Damping::of(system, y, memory)),
+            factors: Vec::new(),
+            stable_step_s: STABLE_H_OMEGA / fastest,
+            middle: vec![0.0; y.len()],
+            mean: vec![0.0; y.len()],
+            kick: vec![0.0; system.n_dof()],
+            loads: system.new_loads(),
+        };
+        // Positive definite at the stable step, so at every shorter one.
+        verlet.factor(verlet.stable_step_s)?;
+        Ok(verlet)
+    }
+
+    /// The largest step the method stays stable with at the state it was built for.
+    pub fn stable_step(&self) -> f64 {
+        self.stable_step_s
+    }
+
+    /// The middle of the last step and the step's mean `dy/dt` there, with its
+    /// loads' kinematics: the accelerations the step applied, for outputs per step.
+    pub fn middle(&self) -> (&[f64], &[f64], &Loads) {
+        (&self.middle, &self.mean, &self.loads)
+    }
+
+    /// The kick's factor for step `h`, from the last two or made now.
+    fn factor(&mut self, h: f64) -> Result<Arc<KickFactor>, String> {
+        if let Some(f) = self.factors.iter().find(|f| f.h == h) {
+            return Ok(f.clone());
+        }
+        let f = Arc::new(self.damping.factor(h).ok_or_else(|| {
+            format!("the step {:.3} ms is too long for the occupant's damping (M + h/2 C is not positive definite)", 1e3 * h)
+        })?);
+        if self.factors.len() == 2 {
+            self.factors.remove(0);
+        }
+        self.factors.push(f.clone());
+        Ok(f)
+    }
+
+    /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`; the
+    /// contact memory follows the step's middle.
+    pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, memory: &mut ContactMemory) -> Result<(), String> {
+        let factor = self.factor(h)?;
+        let nv = system.n_dof();
+        // Positions and the floor pitch drift; velocities wait for the kick.
+        self.middle.copy_from_slice(y);
+        for i in 0..nv {
+            self.middle[i] += 0.5 * h * y[nv + i];
+        }
+        self.middle[2 * nv] += 0.5 * h * y[2 * nv + 1];
+        system.derivative(&self.middle, &input(0.5 * h), Hysteresis::Active(memory), &mut self.mean, &mut self.loads);
+        system.remember(&self.loads, memory);
+        // (M + h/2 C) Δv = h M a.
+        let order = &self.damping.order;
+        for (b, &i) in self.kick.iter_mut().zip(order) {
+            *b = h * self.damping.mass[i] * self.mean[nv + i];
+        }
+        factor.solve(&mut self.kick);
+        for (dv, &i) in self.kick.iter().zip(order) {
+            y[nv + i] += dv;
+            self.mean[nv + i] = dv / h;
+        }
+        for i in 0..nv {
+            y[i] = self.middle[i] + 0.5 * h * y[nv + i];
+        }
+        y[2 * nv + 1] += h * self.mean[2 * nv + 1];
+        y[2 * nv] = self.middle[2 * nv] + 0.5 * h * y[2 * nv + 1];
+        Ok(())
+    }
+}
