@@ -227,3 +227,33 @@ impl Verlet {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vibration::simulation::tests::settled;
+
+    /// The sparse factor in its elimination order solves what a dense solve
+    /// of `M + h/2 C` does, for both seats (the car seat's cushion and
+    /// backrest couple many bodies through their contacts).
+    #[test]
+    fn the_kick_solves_the_mass_and_damping_system() {
+        for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
+            let sim = settled(name);
+            let damping = Damping::of(&sim.occupant.system, &sim.y, &sim.memory);
+            let n = damping.mass.len();
+            let mut sorted = damping.order.clone();
+            sorted.sort_unstable();
+            assert_eq!(sorted, (0..n).collect::<Vec<_>>(), "{name}: the order is a permutation");
+            let h = 5e-4;
+            let w = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&damping.mass)) + &damping.matrix * (0.5 * h);
+            let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+            let expected = w.lu().solve(&nalgebra::DVector::from_column_slice(&b)).unwrap();
+            let mut x: Vec<f64> = damping.order.iter().map(|&i| b[i]).collect();
+            damping.factor(h).unwrap().solve(&mut x);
+            for (k, &i) in damping.order.iter().enumerate() {
+                assert!((x[k] - expected[i]).abs() <= 1e-9 * expected.amax(), "{name}: component {i}: {} against {}", x[k], expected[i]);
+            }
+        }
+    }
+}
