@@ -120,15 +120,22 @@ impl KickFactor {
     /// Solve `L Lᵀ x = b` in place.
     fn solve(&self, b: &mut [f64]) {
         for k in 0..b.len() {
-            b[k] *= self.inverse_diagonal[k];
-            for e in self.column_start[k]..self.column_start[k + 1] {
-                b[self.rows[e]] -= self.values[e] * b[k];
-            }
+            let (rows, values) = self.column(k);
+            let x = b[k] * self.inverse_diagonal[k];
+            b[k] = x;
+            rows.iter().zip(values).for_each(|(&i, l)| b[i] -= l * x);
         }
         for k in (0..b.len()).rev() {
-            let sum: f64 = (self.column_start[k]..self.column_start[k + 1]).map(|e| self.values[e] * b[self.rows[e]]).sum();
+            let (rows, values) = self.column(k);
+            let sum: f64 = rows.iter().zip(values).map(|(&i, l)| l * b[i]).sum();
             b[k] = (b[k] - sum) * self.inverse_diagonal[k];
         }
+    }
+
+    /// Rows and values of column `k` of `L` below the diagonal.
+    fn column(&self, k: usize) -> (&[usize], &[f64]) {
+        let entries = self.column_start[k]..self.column_start[k + 1];
+        (&self.rows[entries.clone()], &self.values[entries])
     }
 }
 
