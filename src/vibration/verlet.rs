@@ -27,6 +27,12 @@ const VELOCITY_STEP: f64 = 1e-5;
 /// stiffen as they compress further and for joints that turn.
 const STABLE_H_OMEGA: f64 = 1.8;
 
+/// Step sizes this close (relative) share a factor: importers pass
+/// communication steps as differences of times, which vary in the last
+/// digits, and so does the shortened last internal step of each. A factor
+/// costs about 40 µs, as much as ten steps.
+const SAME_STEP: f64 = 1e-9;
+
 /// The settled occupant's damping: the matrix `C` (symmetric) beside the
 /// masses `M`, with an order of the velocities that keeps the factors of
 /// `M + h/2 C` as sparse as the joints and contacts that couple the bodies.
@@ -188,9 +194,10 @@ impl Verlet {
         (&self.middle, &self.mean, &self.loads)
     }
 
-    /// The kick's factor for step `h`, from the last two or made now.
+    /// The kick's factor for step `h`, from the last two or made now (an
+    /// importer that varies its communication step pays one per new size).
     fn factor(&mut self, h: f64) -> Result<Arc<KickFactor>, String> {
-        if let Some(f) = self.factors.iter().find(|f| f.h == h) {
+        if let Some(f) = self.factors.iter().find(|f| (f.h - h).abs() <= SAME_STEP * h) {
             return Ok(f.clone());
         }
         let f = Arc::new(self.damping.factor(h).ok_or_else(|| {
@@ -262,5 +269,19 @@ mod tests {
                 assert!((x[k] - expected[i]).abs() <= 1e-9 * expected.amax(), "{name}: component {i}: {} against {}", x[k], expected[i]);
             }
         }
+    }
+
+    /// Step sizes that differ in their last digits, as an importer's
+    /// differences of communication times do, share one factor.
+    #[test]
+    fn step_sizes_equal_but_for_rounding_share_a_factor() {
+        let sim = settled("rigid_seat.xml");
+        let (system, mut y, mut memory) = (&sim.occupant.system, sim.y.clone(), sim.memory.clone());
+        let mut verlet = Verlet::new(system, &y, &memory).unwrap();
+        let h = 0.5 * verlet.stable_step();
+        for k in 0..20 {
+            verlet.step(system, &mut y, h * (1.0 + k as f64 * 1e-14), |_| FloorInput::default(), &mut memory).unwrap();
+        }
+        assert_eq!(verlet.factors.len(), 2, "the stable step's factor and one for h");
     }
 }
