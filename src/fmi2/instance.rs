@@ -134,6 +134,9 @@ pub struct Instance<M: FmuModel> {
     input_rates: Vec<(u32, f64, f64)>,
     outputs_stale: bool,
     model: M,
+    /// `(value reference, index in M::variables())`, sorted: importers look
+    /// variables up by reference at every step, dozens at a time.
+    by_reference: Vec<(u32, usize)>,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -148,14 +151,20 @@ impl<M: FmuModel> Instance<M> {
             input_rates: Vec::new(),
             outputs_stale: true,
             model,
+            by_reference: reference_index::<M>(),
         })
     }
 
     fn variable(&self, vr: u32) -> Outcome<&'static Variable<M>> {
-        match M::variables().iter().find(|v| v.value_reference == vr) {
+        match self.find(vr) {
             Some(v) => Ok(v),
             None => error(format!("unknown value reference {vr}")),
         }
+    }
+
+    fn find(&self, vr: u32) -> Option<&'static Variable<M>> {
+        let at = self.by_reference.binary_search_by_key(&vr, |(r, _)| *r).ok()?;
+        Some(&M::variables()[self.by_reference[at].1])
     }
 
     fn check_settable(&self, var: &Variable<M>) -> Outcome {
@@ -258,11 +267,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Set each interpolated input to its value at `t` seconds after the communication point.
-    fn apply_input_ramp(model: &mut M, input_rates: &[(u32, f64, f64)], t: f64) {
-        for (vr, rate, base) in input_rates {
-            if let Some(Access::Real { set: Some(set), .. }) =
-                M::variables().iter().find(|v| v.value_reference == *vr).map(|v| &v.access)
-            {
+    fn apply_input_ramp(&self, model: &mut M, t: f64) {
+        for (vr, rate, base) in &self.input_rates {
+            if let Some(Access::Real { set: Some(set), .. }) = self.find(*vr).map(|v| &v.access) {
                 set(model, base + rate * t);
             }
         }
@@ -280,10 +287,10 @@ impl<M: FmuModel> Instance<M> {
         for k in 0..n {
             let t_k = k as f64 * h_max;
             let h = if k + 1 == n { step_size - t_k } else { h_max };
-            Self::apply_input_ramp(model, &self.input_rates, t_k);
+            self.apply_input_ramp(model, t_k);
             model.step(h, &InputRates { rates: &rates })?;
         }
-        Self::apply_input_ramp(model, &self.input_rates, step_size);
+        self.apply_input_ramp(model, step_size);
         Ok(())
     }
 
@@ -346,8 +353,15 @@ impl<M: FmuModel> Instance<M> {
             input_rates,
             outputs_stale: true,
             model,
+            by_reference: self.by_reference.clone(),
         })
     }
+}
+
+fn reference_index<M: FmuModel>() -> Vec<(u32, usize)> {
+    let mut index: Vec<(u32, usize)> = M::variables().iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
+    index.sort_unstable();
+    index
 }
 
 fn fresh_model<M: FmuModel>(resources: Option<&std::path::Path>) -> Result<M, String> {
