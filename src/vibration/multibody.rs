@@ -574,6 +574,7 @@ const SETTLING_STEP_S: f64 = 2.5e-4;
 /// occupant's linearization at rest (`vibration::linear`) leaves RK4 stable
 /// up to 2.11/ω (0.81 ms) on both seats, and settling runs at 1.9/ω at most, 10 % below.
 const RK4_STABLE: f64 = 1.9;
+
 impl System {
     /// Per bushing and axis: the undamped frequency `ω` (rad/s) and decay rate
     /// `σ` (1/s) of its fastest mode, the two bodies moving against each other
