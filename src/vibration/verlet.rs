@@ -15,7 +15,7 @@
 
 use super::linear::central_differences;
 use super::multibody::{ContactMemory, FloorInput, Hysteresis, Loads, System};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Schur};
 use std::sync::Arc;
 
 /// Perturbations of the central differences: positions and angles, velocities.
@@ -26,6 +26,10 @@ const VELOCITY_STEP: f64 = 1e-5;
 /// frequency of the settled occupant, 10 % below, a margin for contacts that
 /// stiffen as they compress further and for joints that turn.
 const STABLE_H_OMEGA: f64 = 1.8;
+
+/// QR iterations allowed for the eigenvalues of the stiffness (a few per
+/// eigenvalue converge; the limit turns a pathological matrix into an error, not a hang).
+const SCHUR_ITERATIONS: usize = 100_000;
 
 /// Step sizes this close (relative) share a factor: importers pass
 /// communication steps as differences of times, which vary in the last
@@ -168,7 +172,12 @@ impl Verlet {
     pub fn new(system: &System, y: &[f64], memory: &ContactMemory) -> Result<Verlet, String> {
         // ω² is the largest |λ| of ∂a/∂q.
         let stiffness = acceleration_jacobian(system, y, memory, 0, POSITION_STEP);
-        let fastest = stiffness.complex_eigenvalues().iter().map(|l| l.norm().sqrt()).fold(0.0, f64::max);
+        let unsolvable = || "the settled occupant's stiffness has no eigenvalues (non-finite forces near the settled state)".to_string();
+        if stiffness.iter().any(|k| !k.is_finite()) {
+            return Err(unsolvable());
+        }
+        let schur = Schur::try_new(stiffness, f64::EPSILON, SCHUR_ITERATIONS).ok_or_else(unsolvable)?;
+        let fastest = schur.complex_eigenvalues().iter().map(|l| l.norm().sqrt()).fold(0.0, f64::max);
         let mut verlet = Verlet {
             damping: Arc::new(Damping::of(system, y, memory)),
             factors: Vec::new(),
