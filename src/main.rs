@@ -345,8 +345,8 @@ fn report(out: &Path) -> Result<(), String> {
 }
 
 /// Table 6.3 and the rigid and soft mats through the ButtocksPressure FMU
-/// (Table 6.3 is about 13 min of one core at the default mesh and settles
-/// on every core).
+/// (Table 6.3 is 5 to 13 min of one core at the default mesh, as busy hosts
+/// go, and settles on every core).
 fn pressure_report() -> Result<seatcomfort::report::PressureReport, String> {
     use seatcomfort::analysis::pressure_study::{settled_map, table_6_3};
     use seatcomfort::pressure::seated::SensorMap;
