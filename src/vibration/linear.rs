@@ -16,8 +16,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 use std::ops::Range;
 
 /// Perturbations of the central differences: positions and angles, velocities.
-const POSITION_STEP: f64 = 1e-7;
-const VELOCITY_STEP: f64 = 1e-5;
+pub(crate) const POSITION_STEP: f64 = 1e-7;
+pub(crate) const VELOCITY_STEP: f64 = 1e-5;
 
 /// The settled occupant as small vibrations find it after their first cycle:
 /// each contact that slid into place holds its friction force and then sticks

@@ -576,25 +576,28 @@ const SETTLING_STEP_S: f64 = 2.5e-4;
 const RK4_STABLE: f64 = 1.9;
 
 impl System {
-    /// Per bushing and axis: the undamped frequency `ω` (rad/s) and decay rate
-    /// `σ` (1/s) of its fastest mode, the two bodies moving against each other
-    /// (a chain of equal joints doubles stiffness and damping for its highest mode).
-    fn bushing_modes(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        self.bushings.iter().flat_map(|b| {
-            let inv_mass = 1.0 / self.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].mass_kg);
-            let inv_inertia = 1.0 / self.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].inertia_kg_m2);
-            (0..3).map(move |i| {
-                let inv = if i < 2 { inv_mass } else { inv_inertia };
-                ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv)
-            })
-        })
-    }
-
     /// The largest step RK4 stays stable with: `|λ h|` within its stability
     /// region for the fastest bushing mode, whose eigenvalue has modulus `ω` when
-    /// underdamped and `σ + √(σ² − ω²)` when overdamped.
+    /// underdamped and `σ + √(σ² − ω²)` when overdamped (a chain of equal joints
+    /// doubles stiffness and damping for its highest mode).
     pub fn stable_rk4_step(&self) -> f64 {
-        let fastest = self.bushing_modes().map(|(omega, sigma)| if sigma > omega { sigma + (sigma * sigma - omega * omega).sqrt() } else { omega }).fold(0.0, f64::max);
+        let fastest = self
+            .bushings
+            .iter()
+            .flat_map(|b| {
+                let inv_mass = 1.0 / self.bodies[b.child].mass_kg + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].mass_kg);
+                let inv_inertia = 1.0 / self.bodies[b.child].inertia_kg_m2 + b.parent.map_or(0.0, |p| 1.0 / self.bodies[p].inertia_kg_m2);
+                (0..3).map(move |i| {
+                    let inv = if i < 2 { inv_mass } else { inv_inertia };
+                    let (omega, sigma) = ((2.0 * b.stiffness[i] * inv).sqrt(), b.damping[i] * inv);
+                    if sigma > omega {
+                        sigma + (sigma * sigma - omega * omega).sqrt()
+                    } else {
+                        omega
+                    }
+                })
+            })
+            .fold(0.0, f64::max);
         RK4_STABLE / fastest
     }
 

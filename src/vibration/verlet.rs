@@ -13,14 +13,10 @@
 //! the joints' axes by small angles, and what `C` misses of the present state
 //! stays explicit.
 
-use super::linear::central_differences;
+use super::linear::{central_differences, POSITION_STEP, VELOCITY_STEP};
 use super::multibody::{ContactMemory, FloorInput, Hysteresis, Loads, System};
 use nalgebra::{DMatrix, Schur};
 use std::sync::Arc;
-
-/// Perturbations of the central differences: positions and angles, velocities.
-const POSITION_STEP: f64 = 1e-7;
-const VELOCITY_STEP: f64 = 1e-5;
 
 /// The method is stable to `h ω = 2`; it is run at 1.8/ω for the fastest
 /// frequency of the settled occupant, 10 % below, a margin for contacts that
@@ -163,7 +159,7 @@ pub struct Verlet {
     mean: Vec<f64>,
     /// The kick's right-hand side and solution, in `Damping::order`.
     kick: Vec<f64>,
-    pub loads: Loads,
+    loads: Loads,
 }
 
 impl Verlet {
@@ -188,7 +184,7 @@ impl Verlet {
             loads: system.new_loads(),
         };
         // Positive definite at the stable step, so at every shorter one.
-        verlet.factor(verlet.stable_step_s)?;
+        verlet.factor_for(verlet.stable_step_s)?;
         Ok(verlet)
     }
 
@@ -203,26 +199,27 @@ impl Verlet {
         (&self.middle, &self.mean, &self.loads)
     }
 
-    /// The kick's factor for step `h`, from the last two or made now (an
-    /// importer that varies its communication step pays one per new size).
-    fn factor(&mut self, h: f64) -> Result<Arc<KickFactor>, String> {
-        if let Some(f) = self.factors.iter().find(|f| (f.h - h).abs() <= SAME_STEP * h) {
-            return Ok(f.clone());
+    /// Where in `factors` the kick's factor for step `h` is: one of the last
+    /// two, or made now (an importer that varies its communication step pays
+    /// one per new size).
+    fn factor_for(&mut self, h: f64) -> Result<usize, String> {
+        if let Some(i) = self.factors.iter().position(|f| (f.h - h).abs() <= SAME_STEP * h) {
+            return Ok(i);
         }
-        let f = Arc::new(self.damping.factor(h).ok_or_else(|| {
+        let f = self.damping.factor(h).ok_or_else(|| {
             format!("the step {:.3} ms is too long for the occupant's damping (M + h/2 C is not positive definite)", 1e3 * h)
-        })?);
+        })?;
         if self.factors.len() == 2 {
             self.factors.remove(0);
         }
-        self.factors.push(f.clone());
-        Ok(f)
+        self.factors.push(Arc::new(f));
+        Ok(self.factors.len() - 1)
     }
 
     /// Advance `y` by `h` with the floor input `input(τ)` for `τ ∈ [0, h]`; the
     /// contact memory follows the step's middle.
     pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, memory: &mut ContactMemory) -> Result<(), String> {
-        let factor = self.factor(h)?;
+        let factor = self.factor_for(h)?;
         let nv = system.n_dof();
         // Positions and the floor pitch drift; velocities wait for the kick.
         self.middle.copy_from_slice(y);
@@ -237,7 +234,7 @@ impl Verlet {
         for (b, &i) in self.kick.iter_mut().zip(order) {
             *b = h * self.damping.mass[i] * self.mean[nv + i];
         }
-        factor.solve(&mut self.kick);
+        self.factors[factor].solve(&mut self.kick);
         for (dv, &i) in self.kick.iter().zip(order) {
             y[nv + i] += dv;
             self.mean[nv + i] = dv / h;
