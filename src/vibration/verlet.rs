@@ -43,17 +43,74 @@ struct Damping {
     order: Vec<usize>,
 }
 
-/// `L Lᵀ = M + h/2 C` in `Damping::order`, `L` stored by columns without the
-/// entries the coupling leaves zero.
+/// `L Lᵀ = M + h/2 C` in `Damping::order`, both triangles by rows and scaled
+/// by the diagonal, without the entries the coupling leaves zero.
 #[derive(Debug)]
 struct KickFactor {
     h: f64,
-    /// `1/L_kk`: the solve multiplies, as a division would hold up every
-    /// column that waits for it.
+    /// `1/L_ii`.
     inverse_diagonal: Vec<f64>,
-    column_start: Vec<usize>,
-    rows: Vec<usize>,
+    /// `D⁻¹ L` below and `D⁻¹ Lᵀ` above the diagonal, `D` the diagonal of `L`.
+    lower: SparseRows,
+    upper: SparseRows,
+}
+
+/// The off-diagonal part of a triangular matrix by rows, zeros left out, each
+/// row's entry nearest the diagonal first.
+///
+/// A substitution is a chain: each unknown waits for the one solved just
+/// before it, which (in the minimum-degree order) nearly every row couples
+/// to. Summing the row's other entries while that unknown is still being
+/// solved, and its own product last, leaves one multiplication and one
+/// subtraction per row on the chain.
+#[derive(Debug, Default)]
+struct SparseRows {
+    row_start: Vec<usize>,
+    columns: Vec<u32>,
     values: Vec<f64>,
+}
+
+impl SparseRows {
+    /// The nonzeros of `entry(i, j)` for `j` in `columns(i)` (nearest the diagonal first).
+    fn new(n: usize, columns: impl Fn(usize) -> Vec<usize>, entry: impl Fn(usize, usize) -> f64) -> SparseRows {
+        let mut rows = SparseRows { row_start: vec![0], ..SparseRows::default() };
+        for i in 0..n {
+            for j in columns(i).into_iter().filter(|&j| entry(i, j) != 0.0) {
+                rows.columns.push(j as u32);
+                rows.values.push(entry(i, j));
+            }
+            rows.row_start.push(rows.columns.len());
+        }
+        rows
+    }
+
+    /// `x_i −= Σ_j A_ij x_j` over row `i`.
+    #[inline]
+    fn substitute(&self, i: usize, x: &mut [f64]) {
+        let entries = self.row_start[i]..self.row_start[i + 1];
+        let (columns, values) = (&self.columns[entries.clone()], &self.values[entries]);
+        let Some((&nearest, rest)) = columns.split_first() else { return };
+        let ready = x[i] - dot(rest, &values[1..], x);
+        x[i] = ready - values[0] * x[nearest as usize];
+    }
+}
+
+/// `Σ_k values_k x[columns_k]` in four partial sums, so the additions do not
+/// wait for each other.
+#[inline]
+fn dot(columns: &[u32], values: &[f64], x: &[f64]) -> f64 {
+    let mut partial = [0.0; 4];
+    let (column_chunks, value_chunks) = (columns.chunks_exact(4), values.chunks_exact(4));
+    let (column_rest, value_rest) = (column_chunks.remainder(), value_chunks.remainder());
+    for (c, v) in column_chunks.zip(value_chunks) {
+        for k in 0..4 {
+            partial[k] += v[k] * x[c[k] as usize];
+        }
+    }
+    for (c, v) in column_rest.iter().zip(value_rest) {
+        partial[0] += v * x[*c as usize];
+    }
+    (partial[0] + partial[1]) + (partial[2] + partial[3])
 }
 
 /// Central differences of the accelerations of `system` at state `y` in the
@@ -90,15 +147,12 @@ impl Damping {
         let p = &self.order;
         let w = DMatrix::from_fn(n, n, |i, j| 0.5 * h * self.matrix[(p[i], p[j])] + if i == j { self.mass[p[i]] } else { 0.0 });
         let l = w.cholesky()?.unpack();
-        let mut factor = KickFactor { h, inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(), column_start: vec![0], rows: Vec::new(), values: Vec::new() };
-        for k in 0..n {
-            for i in (k + 1..n).filter(|&i| l[(i, k)] != 0.0) {
-                factor.rows.push(i);
-                factor.values.push(l[(i, k)]);
-            }
-            factor.column_start.push(factor.rows.len());
-        }
-        Some(factor)
+        Some(KickFactor {
+            h,
+            inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(),
+            lower: SparseRows::new(n, |i| (0..i).rev().collect(), |i, j| l[(i, j)] / l[(i, i)]),
+            upper: SparseRows::new(n, |i| (i + 1..n).collect(), |i, j| l[(j, i)] / l[(i, i)]),
+        })
     }
 }
 
@@ -125,23 +179,11 @@ fn minimum_degree_order(matrix: &DMatrix<f64>) -> Vec<usize> {
 impl KickFactor {
     /// Solve `L Lᵀ x = b` in place.
     fn solve(&self, b: &mut [f64]) {
-        for k in 0..b.len() {
-            let (rows, values) = self.column(k);
-            let x = b[k] * self.inverse_diagonal[k];
-            b[k] = x;
-            rows.iter().zip(values).for_each(|(&i, l)| b[i] -= l * x);
-        }
-        for k in (0..b.len()).rev() {
-            let (rows, values) = self.column(k);
-            let sum: f64 = rows.iter().zip(values).map(|(&i, l)| l * b[i]).sum();
-            b[k] = (b[k] - sum) * self.inverse_diagonal[k];
-        }
-    }
-
-    /// Rows and values of column `k` of `L` below the diagonal.
-    fn column(&self, k: usize) -> (&[usize], &[f64]) {
-        let entries = self.column_start[k]..self.column_start[k + 1];
-        (&self.rows[entries.clone()], &self.values[entries])
+        let n = b.len();
+        b.iter_mut().zip(&self.inverse_diagonal).for_each(|(x, d)| *x *= d);
+        (0..n).for_each(|i| self.lower.substitute(i, b));
+        b.iter_mut().zip(&self.inverse_diagonal).for_each(|(x, d)| *x *= d);
+        (0..n).rev().for_each(|i| self.upper.substitute(i, b));
     }
 }
 
