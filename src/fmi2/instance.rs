@@ -562,7 +562,10 @@ impl<M: FmuModel> Slave for Instance<M> {
         if let Some(stop) = self.stop_time.filter(|s| end > s + tolerance) {
             return error(format!("step to t = {end} would pass the stopTime = {stop} set in fmi2SetupExperiment"));
         }
-        let mut model = self.model.clone();
+        // The model steps itself (its buffers stay warm); its clone waits in
+        // its place to be the state kept if the step fails.
+        let backup = self.model.clone();
+        let mut model = std::mem::replace(&mut self.model, backup);
         match self.integrate(&mut model, step_size) {
             Ok(()) => {
                 self.model = model;

@@ -194,7 +194,15 @@ pub struct Verlet {
     /// steps and one shorter last step.
     factors: Vec<Arc<KickFactor>>,
     stable_step_s: f64,
-    /// The state at the middle of the last step (velocities of its start).
+    step: StepBuffers,
+}
+
+/// What one step works in and leaves for outputs of that step; refilled by
+/// every step. A clone (an FMU keeps one to roll back a failed step) starts
+/// without them and makes them at its first step.
+#[derive(Debug, Default)]
+struct StepBuffers {
+    /// The state at the middle of the step (velocities of its start).
     middle: Vec<f64>,
     /// `dy/dt` at `middle`, its accelerations replaced by the step's mean
     /// acceleration `Δv/h` (what the step applied).
@@ -202,6 +210,22 @@ pub struct Verlet {
     /// The kick's right-hand side and solution, in `Damping::order`.
     kick: Vec<f64>,
     loads: Loads,
+}
+
+impl Clone for StepBuffers {
+    fn clone(&self) -> StepBuffers {
+        StepBuffers::default()
+    }
+}
+
+impl StepBuffers {
+    /// Buffers for `system`, made unless they are there.
+    fn for_system(&mut self, system: &System) -> &mut StepBuffers {
+        if self.kick.len() != system.n_dof() {
+            *self = StepBuffers { middle: vec![0.0; system.n_state()], mean: vec![0.0; system.n_state()], kick: vec![0.0; system.n_dof()], loads: system.new_loads() };
+        }
+        self
+    }
 }
 
 impl Verlet {
@@ -220,10 +244,7 @@ impl Verlet {
             damping: Arc::new(Damping::of(system, y, memory)),
             factors: Vec::new(),
             stable_step_s: STABLE_H_OMEGA / fastest,
-            middle: vec![0.0; y.len()],
-            mean: vec![0.0; y.len()],
-            kick: vec![0.0; system.n_dof()],
-            loads: system.new_loads(),
+            step: StepBuffers::default(),
         };
         // Positive definite at the stable step, so at every shorter one.
         verlet.factor_for(verlet.stable_step_s)?;
@@ -238,7 +259,7 @@ impl Verlet {
     /// The middle of the last step and the step's mean `dy/dt` there, with its
     /// loads' kinematics: the accelerations the step applied, for outputs per step.
     pub fn middle(&self) -> (&[f64], &[f64], &Loads) {
-        (&self.middle, &self.mean, &self.loads)
+        (&self.step.middle, &self.step.mean, &self.step.loads)
     }
 
     /// Where in `factors` the kick's factor for step `h` is: one of the last
@@ -262,30 +283,31 @@ impl Verlet {
     /// contact memory follows the step's middle.
     pub fn step(&mut self, system: &System, y: &mut [f64], h: f64, input: impl Fn(f64) -> FloorInput, memory: &mut ContactMemory) -> Result<(), String> {
         let factor = self.factor_for(h)?;
+        let factor = &self.factors[factor];
+        let (damping, step) = (&self.damping, self.step.for_system(system));
         let nv = system.n_dof();
         // Positions and the floor pitch drift; velocities wait for the kick.
-        self.middle.copy_from_slice(y);
+        step.middle.copy_from_slice(y);
         for i in 0..nv {
-            self.middle[i] += 0.5 * h * y[nv + i];
+            step.middle[i] += 0.5 * h * y[nv + i];
         }
-        self.middle[2 * nv] += 0.5 * h * y[2 * nv + 1];
-        system.derivative(&self.middle, &input(0.5 * h), Hysteresis::Active(memory), &mut self.mean, &mut self.loads);
-        system.remember(&self.loads, memory);
+        step.middle[2 * nv] += 0.5 * h * y[2 * nv + 1];
+        system.derivative(&step.middle, &input(0.5 * h), Hysteresis::Active(memory), &mut step.mean, &mut step.loads);
+        system.remember(&step.loads, memory);
         // (M + h/2 C) Δv = h M a.
-        let order = &self.damping.order;
-        for (b, &i) in self.kick.iter_mut().zip(order) {
-            *b = h * self.damping.mass[i] * self.mean[nv + i];
+        for (b, &i) in step.kick.iter_mut().zip(&damping.order) {
+            *b = h * damping.mass[i] * step.mean[nv + i];
         }
-        self.factors[factor].solve(&mut self.kick);
-        for (dv, &i) in self.kick.iter().zip(order) {
+        factor.solve(&mut step.kick);
+        for (dv, &i) in step.kick.iter().zip(&damping.order) {
             y[nv + i] += dv;
-            self.mean[nv + i] = dv / h;
+            step.mean[nv + i] = dv / h;
         }
         for i in 0..nv {
-            y[i] = self.middle[i] + 0.5 * h * y[nv + i];
+            y[i] = step.middle[i] + 0.5 * h * y[nv + i];
         }
-        y[2 * nv + 1] += h * self.mean[2 * nv + 1];
-        y[2 * nv] = self.middle[2 * nv] + 0.5 * h * y[2 * nv + 1];
+        y[2 * nv + 1] += h * step.mean[2 * nv + 1];
+        y[2 * nv] = step.middle[2 * nv] + 0.5 * h * y[2 * nv + 1];
         Ok(())
     }
 }
