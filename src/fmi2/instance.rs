@@ -134,9 +134,9 @@ pub struct Instance<M: FmuModel> {
     input_rates: Vec<(u32, f64, f64)>,
     outputs_stale: bool,
     model: M,
-    /// `(value reference, index in M::variables())`, sorted: importers look
-    /// variables up by reference at every step, dozens at a time.
-    by_reference: Vec<(u32, usize)>,
+    /// Importers look variables up by reference at every step, dozens at a
+    /// time (see `reference_index`).
+    by_reference: Vec<u32>,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -163,8 +163,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn find(&self, vr: u32) -> Option<&'static Variable<M>> {
-        let at = self.by_reference.binary_search_by_key(&vr, |(r, _)| *r).ok()?;
-        Some(&M::variables()[self.by_reference[at].1])
+        let &at = self.by_reference.get(vr as usize).filter(|&&i| i != NO_VARIABLE)?;
+        Some(&M::variables()[at as usize])
     }
 
     fn check_settable(&self, var: &Variable<M>) -> Outcome {
@@ -358,11 +358,19 @@ impl<M: FmuModel> Instance<M> {
     }
 }
 
-fn reference_index<M: FmuModel>() -> Vec<(u32, usize)> {
-    let mut index: Vec<(u32, usize)> = M::variables().iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
-    index.sort_unstable();
+/// Per value reference, the position of its variable in `M::variables()`
+/// (`NO_VARIABLE` for a reference no variable has): value references are
+/// small numbers, so a table finds one in a single lookup.
+fn reference_index<M: FmuModel>() -> Vec<u32> {
+    let last = M::variables().iter().map(|v| v.value_reference as usize).max().map_or(0, |m| m + 1);
+    let mut index = vec![NO_VARIABLE; last];
+    for (i, v) in M::variables().iter().enumerate() {
+        index[v.value_reference as usize] = i as u32;
+    }
     index
 }
+
+const NO_VARIABLE: u32 = u32::MAX;
 
 fn fresh_model<M: FmuModel>(resources: Option<&std::path::Path>) -> Result<M, String> {
     let mut model = M::new(resources)?;
