@@ -87,6 +87,13 @@ impl Curve {
         x0 + (x1 - x0) * (y - y0) / (y1 - y0)
     }
 
+    /// The slope `dy/dx` where the curve reaches `y` (of the last segment beyond it).
+    pub fn slope_at_ordinate(&self, y: f64) -> f64 {
+        let i = Self::segment(&self.points, y, |p| p.1);
+        let ((x0, y0), (x1, y1)) = (self.points[i - 1], self.points[i]);
+        (y1 - y0) / (x1 - x0)
+    }
+
     pub fn ordinates(&self) -> impl Iterator<Item = f64> + '_ {
         self.points.iter().map(|p| p.1)
     }
@@ -196,6 +203,7 @@ mod tests {
         assert_eq!(c.value(0.005), 500.0);
         assert!((c.value(0.03) - 5000.0).abs() < 1e-9);
         assert!((c.inverse(2000.0) - 0.015).abs() < 1e-15);
+        assert_eq!((c.slope_at_ordinate(500.0), c.slope_at_ordinate(2000.0), c.slope_at_ordinate(9000.0)), (1e5, 2e5, 2e5));
         assert!(Curve::new(vec![(0.01, 5.0), (0.01, 6.0)]).is_err());
     }
 

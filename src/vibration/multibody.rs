@@ -397,9 +397,9 @@ impl System {
         }
         let (law, tissue, h) = (&zone.laws[c.tissue], &self.tissues[c.tissue].law.loading, 1e-7);
         let before = if d >= d_max[i] { d - h } else { d_max[i] };
-        let combined = (law.pressure(d, d_max[i]) - law.pressure(d - h, before)) / h;
-        let x = tissue.inverse(law.pressure(d, d_max[i]));
-        let own = (tissue.value(x + h) - tissue.value(x)) / h;
+        let pressure = law.pressure(d, d_max[i]);
+        let combined = (pressure - law.pressure(d - h, before)) / h;
+        let own = tissue.slope_at_ordinate(pressure);
         (combined / own).clamp(0.0, 1.0)
     }
 
