@@ -43,74 +43,96 @@ struct Damping {
     order: Vec<usize>,
 }
 
-/// `L Lᵀ = M + h/2 C` in `Damping::order`, both triangles by rows and scaled
-/// by the diagonal, without the entries the coupling leaves zero.
+/// `L Lᵀ = M + h/2 C` in `Damping::order`, as its two substitutions.
 #[derive(Debug)]
 struct KickFactor {
     h: f64,
     /// `1/L_ii`.
     inverse_diagonal: Vec<f64>,
-    /// `D⁻¹ L` below and `D⁻¹ Lᵀ` above the diagonal, `D` the diagonal of `L`.
-    lower: SparseRows,
-    upper: SparseRows,
+    /// `D⁻¹ L`, and `D⁻¹ Lᵀ` with rows and columns reversed (so that both
+    /// are lower triangles, solved forward), `D` the diagonal of `L`.
+    forward: Substitution,
+    backward: Substitution,
 }
 
-/// The off-diagonal part of a triangular matrix by rows, zeros left out, each
-/// row's entry nearest the diagonal first.
+/// Forward substitution `x_i −= Σ_{j<i} A_ij x_j` for a lower triangle `A`
+/// (its diagonal left out), the rows in groups of three.
 ///
-/// A substitution is a chain: each unknown waits for the one solved just
-/// before it, which (in the minimum-degree order) nearly every row couples
-/// to. Summing the row's other entries while that unknown is still being
-/// solved, and its own product last, leaves one multiplication and one
-/// subtraction per row on the chain.
-#[derive(Debug, Default)]
-struct SparseRows {
-    row_start: Vec<usize>,
+/// The three rows of a body's velocities usually couple to the same earlier
+/// velocities (the bodies its joints and contacts tie it to): a group loads
+/// each such velocity once for its three rows, and its rows' three sums run
+/// side by side. Groups of fewer rows keep unused places in the buffer,
+/// zero throughout.
+#[derive(Debug)]
+struct Substitution {
+    /// Where row `i` lives in the grouped buffer (group `g` at `3g..3g+3`).
+    place: Vec<usize>,
+    /// Per group, where its columns start in `columns` and `values`.
+    group_start: Vec<usize>,
+    /// Places of the earlier unknowns a group couples to, and per column
+    /// the group's three entries (zero for a row it lacks).
     columns: Vec<u32>,
-    values: Vec<f64>,
+    values: Vec<[f64; GROUP]>,
+    /// Per group, its entries among its own rows: `A_10, A_20, A_21`.
+    within: Vec<[f64; 3]>,
 }
 
-impl SparseRows {
-    /// The nonzeros of `entry(i, j)` for `j` in `columns(i)` (nearest the diagonal first).
-    fn new(n: usize, columns: impl Fn(usize) -> Vec<usize>, entry: impl Fn(usize, usize) -> f64) -> SparseRows {
-        let mut rows = SparseRows { row_start: vec![0], ..SparseRows::default() };
+/// Rows of a group.
+const GROUP: usize = 3;
+
+impl Substitution {
+    /// The substitution of the `n`×`n` lower triangle `entry(i, j)`, `j < i`
+    /// (zeros are left out). Consecutive rows join a group while they couple
+    /// to the same earlier rows.
+    fn new(n: usize, entry: impl Fn(usize, usize) -> f64) -> Substitution {
+        let coupled = |i: usize, before: usize| -> Vec<usize> { (0..before).filter(|&j| entry(i, j) != 0.0).collect() };
+        let mut groups: Vec<std::ops::Range<usize>> = Vec::new();
         for i in 0..n {
-            for j in columns(i).into_iter().filter(|&j| entry(i, j) != 0.0) {
-                rows.columns.push(j as u32);
-                rows.values.push(entry(i, j));
+            match groups.last_mut() {
+                Some(g) if g.len() < GROUP && coupled(i, g.start) == coupled(g.start, g.start) => g.end = i + 1,
+                _ => groups.push(i..i + 1),
             }
-            rows.row_start.push(rows.columns.len());
         }
-        rows
+        let mut place = vec![0; n];
+        for (g, rows) in groups.iter().enumerate() {
+            rows.clone().enumerate().for_each(|(t, i)| place[i] = GROUP * g + t);
+        }
+        let mut substitution = Substitution { place, group_start: vec![0], columns: Vec::new(), values: Vec::new(), within: Vec::new() };
+        for rows in &groups {
+            let at = |t: usize, j: usize| if rows.start + t < rows.end { entry(rows.start + t, j) } else { 0.0 };
+            for j in (0..rows.start).filter(|&j| rows.clone().any(|i| entry(i, j) != 0.0)) {
+                substitution.columns.push(substitution.place[j] as u32);
+                substitution.values.push([0, 1, 2].map(|t| at(t, j)));
+            }
+            substitution.group_start.push(substitution.columns.len());
+            let r = rows.start;
+            substitution.within.push([at(1, r), at(2, r), at(2, r + 1)]);
+        }
+        substitution
     }
 
-    /// `x_i −= Σ_j A_ij x_j` over row `i`.
-    #[inline]
-    fn substitute(&self, i: usize, x: &mut [f64]) {
-        let entries = self.row_start[i]..self.row_start[i + 1];
-        let (columns, values) = (&self.columns[entries.clone()], &self.values[entries]);
-        let Some((&nearest, rest)) = columns.split_first() else { return };
-        let ready = x[i] - dot(rest, &values[1..], x);
-        x[i] = ready - values[0] * x[nearest as usize];
+    /// Places in the grouped buffer.
+    fn len(&self) -> usize {
+        GROUP * self.within.len()
     }
-}
 
-/// `Σ_k values_k x[columns_k]` in four partial sums, so the additions do not
-/// wait for each other.
-#[inline]
-fn dot(columns: &[u32], values: &[f64], x: &[f64]) -> f64 {
-    let mut partial = [0.0; 4];
-    let (column_chunks, value_chunks) = (columns.chunks_exact(4), values.chunks_exact(4));
-    let (column_rest, value_rest) = (column_chunks.remainder(), value_chunks.remainder());
-    for (c, v) in column_chunks.zip(value_chunks) {
-        for k in 0..4 {
-            partial[k] += v[k] * x[c[k] as usize];
+    /// Substitute in the grouped buffer `x`.
+    fn solve(&self, x: &mut [f64]) {
+        for (g, within) in self.within.iter().enumerate() {
+            let entries = self.group_start[g]..self.group_start[g + 1];
+            let mut sum = [x[GROUP * g], x[GROUP * g + 1], x[GROUP * g + 2]];
+            for (&c, v) in self.columns[entries.clone()].iter().zip(&self.values[entries]) {
+                let xc = x[c as usize];
+                for t in 0..GROUP {
+                    sum[t] -= v[t] * xc;
+                }
+            }
+            let x0 = sum[0];
+            let x1 = sum[1] - within[0] * x0;
+            let x2 = sum[2] - within[1] * x0 - within[2] * x1;
+            x[GROUP * g..GROUP * g + GROUP].copy_from_slice(&[x0, x1, x2]);
         }
     }
-    for (c, v) in column_rest.iter().zip(value_rest) {
-        partial[0] += v * x[*c as usize];
-    }
-    (partial[0] + partial[1]) + (partial[2] + partial[3])
 }
 
 /// Central differences of the accelerations of `system` at state `y` in the
@@ -150,8 +172,8 @@ impl Damping {
         Some(KickFactor {
             h,
             inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(),
-            lower: SparseRows::new(n, |i| (0..i).rev().collect(), |i, j| l[(i, j)] / l[(i, i)]),
-            upper: SparseRows::new(n, |i| (i + 1..n).collect(), |i, j| l[(j, i)] / l[(i, i)]),
+            forward: Substitution::new(n, |i, j| l[(i, j)] / l[(i, i)]),
+            backward: Substitution::new(n, |i, j| l[(n - 1 - j, n - 1 - i)] / l[(n - 1 - i, n - 1 - i)]),
         })
     }
 }
@@ -177,13 +199,24 @@ fn minimum_degree_order(matrix: &DMatrix<f64>) -> Vec<usize> {
 }
 
 impl KickFactor {
-    /// Solve `L Lᵀ x = b` in place.
-    fn solve(&self, b: &mut [f64]) {
+    /// Solve `L Lᵀ x = b` in place (`b` in `Damping::order`), in the grouped
+    /// buffers `work`.
+    fn solve(&self, b: &mut [f64], work: &mut [Vec<f64>; 2]) {
         let n = b.len();
-        b.iter_mut().zip(&self.inverse_diagonal).for_each(|(x, d)| *x *= d);
-        (0..n).for_each(|i| self.lower.substitute(i, b));
-        b.iter_mut().zip(&self.inverse_diagonal).for_each(|(x, d)| *x *= d);
-        (0..n).rev().for_each(|i| self.upper.substitute(i, b));
+        let [forward, backward] = work;
+        forward.resize(self.forward.len(), 0.0);
+        backward.resize(self.backward.len(), 0.0);
+        for i in 0..n {
+            forward[self.forward.place[i]] = b[i] * self.inverse_diagonal[i];
+        }
+        self.forward.solve(forward);
+        for i in 0..n {
+            backward[self.backward.place[n - 1 - i]] = forward[self.forward.place[i]] * self.inverse_diagonal[i];
+        }
+        self.backward.solve(backward);
+        for i in 0..n {
+            b[i] = backward[self.backward.place[n - 1 - i]];
+        }
     }
 }
 
@@ -207,8 +240,10 @@ struct StepBuffers {
     /// `dy/dt` at `middle`, its accelerations replaced by the step's mean
     /// acceleration `Δv/h` (what the step applied).
     mean: Vec<f64>,
-    /// The kick's right-hand side and solution, in `Damping::order`.
+    /// The kick's right-hand side and solution, in `Damping::order`, and
+    /// the kick factor's grouped buffers.
     kick: Vec<f64>,
+    grouped: [Vec<f64>; 2],
     loads: Loads,
 }
 
@@ -222,7 +257,7 @@ impl StepBuffers {
     /// Buffers for `system`, made unless they are there.
     fn for_system(&mut self, system: &System) -> &mut StepBuffers {
         if self.kick.len() != system.n_dof() {
-            *self = StepBuffers { middle: vec![0.0; system.n_state()], mean: vec![0.0; system.n_state()], kick: vec![0.0; system.n_dof()], loads: system.new_loads() };
+            *self = StepBuffers { middle: vec![0.0; system.n_state()], mean: vec![0.0; system.n_state()], kick: vec![0.0; system.n_dof()], grouped: Default::default(), loads: system.new_loads() };
         }
         self
     }
@@ -298,10 +333,11 @@ impl Verlet {
         for (b, &i) in step.kick.iter_mut().zip(&damping.order) {
             *b = h * damping.mass[i] * step.mean[nv + i];
         }
-        factor.solve(&mut step.kick);
+        factor.solve(&mut step.kick, &mut step.grouped);
+        let per_h = 1.0 / h;
         for (dv, &i) in step.kick.iter().zip(&damping.order) {
             y[nv + i] += dv;
-            step.mean[nv + i] = dv / h;
+            step.mean[nv + i] = dv * per_h;
         }
         for i in 0..nv {
             y[i] = step.middle[i] + 0.5 * h * y[nv + i];
@@ -334,7 +370,7 @@ mod tests {
             let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
             let expected = w.lu().solve(&nalgebra::DVector::from_column_slice(&b)).unwrap();
             let mut x: Vec<f64> = damping.order.iter().map(|&i| b[i]).collect();
-            damping.factor(h).unwrap().solve(&mut x);
+            damping.factor(h).unwrap().solve(&mut x, &mut Default::default());
             for (k, &i) in damping.order.iter().enumerate() {
                 assert!((x[k] - expected[i]).abs() <= 1e-9 * expected.amax(), "{name}: component {i}: {} against {}", x[k], expected[i]);
             }
