@@ -29,11 +29,13 @@ const USAGE: &str = "usage: seatcomfort <command>
                               peaks
   sweep [--out FILE]          the thesis 3.2 reference sweep as a CSV table (time, floor.acc_z) at 200 Hz
   sensitivity                 export, then thesis Table 6.2 (seat and suspension variants) through the FMU, next to the thesis
-  chapter5 [--size MM] [--tet10] [--out DIR] [--jobs N]
+  chapter5 [--size MM] [--tet10] [--out DIR] [--jobs N] [--set occupant.NAME=METRES ...]
                               thesis Ch. 5 FE buttocks cases (rigid surface, soft cushion, tissue x0.1 and x10, pelvis
                               tilted 5 deg back) at MM mm TET4 (or TET10) elements (default 25): metrics next to the
                               thesis's; VTU, CSV and SVG pressure maps in DIR (default: chapter5/); N cases at once
-                              (default: one per core)
+                              (default: one per core); --set changes the occupant's anatomy (tuberosity_spacing,
+                              hip_breadth, thigh_thickness, tissue_under_tuberosities, top, thigh_length), e.g.
+                              --set occupant.tissue_under_tuberosities=0.030
   bench-fe [--size MM] [--repeats N]
                               wall time (median) and peak memory of the soft-cushion seated solve at MM mm (default 20)
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
@@ -521,9 +523,14 @@ fn mesh_convergence(sizes: &[f64], kind: ElementKind) -> Result<(), String> {
 /// Thesis Ch. 5 cases: each metric next to the thesis's, files into `out`.
 /// A case that does not converge is reported and the others still run
 /// (all compare with the first, the rigid reference, which must converge).
-fn chapter5(size: f64, kind: ElementKind, out: &Path, jobs: usize) -> Result<(), String> {
+fn chapter5(size: f64, kind: ElementKind, out: &Path, jobs: usize, anatomy: &[(&str, f64)]) -> Result<(), String> {
+    use seatcomfort::pressure::buttocks::ButtocksParameters;
     use seatcomfort::pressure::seated::chapter5::{chapter5_cases, compare};
-    let cases = chapter5_cases(size, kind);
+    let occupant = anatomy.iter().try_fold(ButtocksParameters::DEFAULT, |p, (name, metres)| match name.strip_prefix("occupant.") {
+        Some(field) => p.with(field, *metres),
+        None => Err(format!("--set {name}: chapter5 sets the occupant's anatomy, occupant.NAME=METRES")),
+    })?;
+    let cases = chapter5_cases(size, kind, occupant);
     // Each case writes its files as soon as it is solved, so that no more
     // than `jobs` models are held at once.
     let outcomes = seatcomfort::analysis::parallel::map(cases.len(), jobs, |i| {
@@ -711,6 +718,7 @@ fn main() -> ExitCode {
                 &option(&args, "--out")
                     .map_or_else(|| repository().join("chapter5"), PathBuf::from),
                 jobs(&args)?,
+                &parameter_settings(&args)?,
             )
         }),
         Some("bench-fe") => millimetres(&args, 20.0).and_then(|size| {

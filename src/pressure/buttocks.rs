@@ -107,6 +107,28 @@ impl ButtocksParameters {
     };
 }
 
+impl ButtocksParameters {
+    /// These parameters with the one named `name` (a field name) set to
+    /// `metres`.
+    pub fn with(self, name: &str, metres: f64) -> Result<Self, String> {
+        if !(metres.is_finite() && metres > 0.0) {
+            return Err(format!("{name} = {metres}: a length must be a finite number of metres > 0"));
+        }
+        let mut p = self;
+        let field = match name {
+            "tuberosity_spacing" => &mut p.tuberosity_spacing,
+            "hip_breadth" => &mut p.hip_breadth,
+            "thigh_thickness" => &mut p.thigh_thickness,
+            "tissue_under_tuberosities" => &mut p.tissue_under_tuberosities,
+            "top" => &mut p.top,
+            "thigh_length" => &mut p.thigh_length,
+            _ => return Err(format!("no anthropometric parameter {name} (tuberosity_spacing, hip_breadth, thigh_thickness, tissue_under_tuberosities, top, thigh_length)")),
+        };
+        *field = metres;
+        Ok(p)
+    }
+}
+
 impl Default for ButtocksParameters {
     fn default() -> Self {
         Self::DEFAULT

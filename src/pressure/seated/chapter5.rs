@@ -4,6 +4,7 @@
 //! tilted 5° backwards on the rigid surface.
 
 use super::{Seat, SeatedCase, SeatedResult};
+use crate::pressure::buttocks::{ButtocksGeometry, ButtocksParameters};
 use crate::pressure::mesh::ElementKind;
 
 /// A case of the study with its label.
@@ -12,16 +13,14 @@ pub struct Chapter5Case {
     pub case: SeatedCase,
 }
 
-/// The five cases at element size `size` (m).
-pub fn chapter5_cases(size: f64, kind: ElementKind) -> Vec<Chapter5Case> {
-    let rigid = SeatedCase::reference(Seat::RigidPlane, size, kind);
+/// The five cases at element size `size` (m), for the occupant `anatomy`.
+pub fn chapter5_cases(size: f64, kind: ElementKind, anatomy: ButtocksParameters) -> Vec<Chapter5Case> {
+    let occupant_on = |seat| SeatedCase { geometry: ButtocksGeometry::new(anatomy), ..SeatedCase::reference(seat, size, kind) };
+    let rigid = occupant_on(Seat::RigidPlane);
     let with = |label, case| Chapter5Case { label, case };
     vec![
         with("rigid", rigid.clone()),
-        with(
-            "soft_cushion",
-            SeatedCase::reference(Seat::parameter_study_cushion(), size, kind),
-        ),
+        with("soft_cushion", occupant_on(Seat::parameter_study_cushion())),
         with(
             "tissue_x0.1",
             SeatedCase {
