@@ -61,8 +61,8 @@ struct KickFactor {
 /// The three rows of a body's velocities usually couple to the same earlier
 /// velocities (the bodies its joints and contacts tie it to): a group loads
 /// each such velocity once for its three rows, and its rows' three sums run
-/// side by side. Groups of fewer rows keep unused places in the buffer,
-/// zero throughout.
+/// side by side. Groups of fewer rows leave places in the buffer unused,
+/// which no row reads.
 #[derive(Debug)]
 struct Substitution {
     /// Where row `i` lives in the grouped buffer (group `g` at `3g..3g+3`).
@@ -77,7 +77,7 @@ struct Substitution {
     within: Vec<[f64; 3]>,
 }
 
-/// Rows of a group.
+/// Rows of a group (the substitution is written out for three).
 const GROUP: usize = 3;
 
 impl Substitution {
