@@ -30,7 +30,7 @@ const SCHUR_ITERATIONS: usize = 100_000;
 /// Step sizes this close (relative) share a factor: importers pass
 /// communication steps as differences of times, which vary in the last
 /// digits, and so does the shortened last internal step of each. A factor
-/// costs about 40 µs, as much as ten steps.
+/// costs about 60 µs, as much as fifteen steps.
 const SAME_STEP: f64 = 1e-9;
 
 /// The settled occupant's damping: the matrix `C` (symmetric) beside the
@@ -81,15 +81,17 @@ struct Substitution {
 const GROUP: usize = 3;
 
 impl Substitution {
-    /// The substitution of the `n`×`n` lower triangle `entry(i, j)`, `j < i`
-    /// (zeros are left out). Consecutive rows join a group while they couple
-    /// to the same earlier rows.
-    fn new(n: usize, entry: impl Fn(usize, usize) -> f64) -> Substitution {
-        let coupled = |i: usize, before: usize| -> Vec<usize> { (0..before).filter(|&j| entry(i, j) != 0.0).collect() };
+    /// The substitution of the lower triangle `A_ij = l[at(i, j)] / l[at(i, i)]`,
+    /// `j < i`, of the square `l` (zeros are left out). Consecutive rows join
+    /// a group while they couple to the same earlier rows.
+    fn new(l: &DMatrix<f64>, at: impl Fn(usize, usize) -> (usize, usize)) -> Substitution {
+        let n = l.nrows();
+        let coupled = |i: usize, j: usize| l[at(i, j)] != 0.0;
+        let same_coupling = |i: usize, r: usize| (0..r).all(|j| coupled(i, j) == coupled(r, j));
         let mut groups: Vec<std::ops::Range<usize>> = Vec::new();
         for i in 0..n {
             match groups.last_mut() {
-                Some(g) if g.len() < GROUP && coupled(i, g.start) == coupled(g.start, g.start) => g.end = i + 1,
+                Some(g) if g.len() < GROUP && same_coupling(i, g.start) => g.end = i + 1,
                 _ => groups.push(i..i + 1),
             }
         }
@@ -99,14 +101,17 @@ impl Substitution {
         }
         let mut substitution = Substitution { place, group_start: vec![0], columns: Vec::new(), values: Vec::new(), within: Vec::new() };
         for rows in &groups {
-            let at = |t: usize, j: usize| if rows.start + t < rows.end { entry(rows.start + t, j) } else { 0.0 };
-            for j in (0..rows.start).filter(|&j| rows.clone().any(|i| entry(i, j) != 0.0)) {
+            let a = |t: usize, j: usize| match rows.start + t {
+                i if i < rows.end && coupled(i, j) => l[at(i, j)] / l[at(i, i)],
+                _ => 0.0,
+            };
+            for j in (0..rows.start).filter(|&j| rows.clone().any(|i| coupled(i, j))) {
                 substitution.columns.push(substitution.place[j] as u32);
-                substitution.values.push([0, 1, 2].map(|t| at(t, j)));
+                substitution.values.push([0, 1, 2].map(|t| a(t, j)));
             }
             substitution.group_start.push(substitution.columns.len());
             let r = rows.start;
-            substitution.within.push([at(1, r), at(2, r), at(2, r + 1)]);
+            substitution.within.push([a(1, r), a(2, r), a(2, r + 1)]);
         }
         substitution
     }
@@ -172,8 +177,8 @@ impl Damping {
         Some(KickFactor {
             h,
             inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(),
-            forward: Substitution::new(n, |i, j| l[(i, j)] / l[(i, i)]),
-            backward: Substitution::new(n, |i, j| l[(n - 1 - j, n - 1 - i)] / l[(n - 1 - i, n - 1 - i)]),
+            forward: Substitution::new(&l, |i, j| (i, j)),
+            backward: Substitution::new(&l, |i, j| (n - 1 - j, n - 1 - i)),
         })
     }
 }
