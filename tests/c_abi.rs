@@ -374,30 +374,18 @@ fn multibody_state_restores_in_a_fresh_instance_with_its_comfort_history() {
 fn a_discarded_multibody_step_keeps_the_state_it_started_from() {
     let fmu = vibration_fmu();
     let outputs = [vr(&fmu, "pelvis.acc_z"), vr(&fmu, "spine.L3L4.force_z"), vr(&fmu, "comfort.a_w")];
-    let input = vr(&fmu, "floor.acc_z");
     let h = 5e-3;
     let start = |name| {
         let instance = fmu.instantiate(name).unwrap();
         instance.initialize(0.0, &[("occupant.model", 2.0), ("seat.type", 2.0)]).unwrap();
+        run_sine(&instance, 0, h, 100);
         instance
     };
-    let drive = |instance: &Instance, k0: usize, n: usize| -> Vec<f64> {
-        (k0..k0 + n)
-            .flat_map(|k| {
-                let t = k as f64 * h;
-                instance.set_real(&[input], &[2.0 * (2.0 * std::f64::consts::PI * 3.5 * t).sin()]).unwrap();
-                instance.do_step(t, h).unwrap();
-                instance.get_real(&outputs).unwrap()
-            })
-            .collect()
-    };
     let (tried, untried) = (start("tried"), start("untried"));
-    drive(&tried, 0, 100);
-    drive(&untried, 0, 100);
     let saved = tried.serialize_state().unwrap();
     // 100 g upwards for a second drives the pelvis through the cushion.
     for instance in [&tried, &untried] {
-        instance.set_real(&[input], &[1000.0]).unwrap();
+        instance.set_real(&[vr(&fmu, "floor.acc_z")], &[1000.0]).unwrap();
     }
     assert_eq!(tried.do_step(100.0 * h, 1.0), Err(Status::Discard));
     let reason = last_discard(&tried);
@@ -406,7 +394,7 @@ fn a_discarded_multibody_step_keeps_the_state_it_started_from() {
     assert_eq!(bits(&tried.get_real(&outputs).unwrap()), bits(&kept), "outputs of the state kept, at the input set");
     // An importer goes back to the state it saved and steps on.
     tried.restore_serialized_state(&saved).unwrap();
-    assert_eq!(bits(&drive(&tried, 100, 100)), bits(&drive(&untried, 100, 100)));
+    assert_eq!(bits(&run_sine(&tried, 100, h, 100)), bits(&run_sine(&untried, 100, h, 100)));
 }
 
 fn last_discard(instance: &Instance) -> String {
