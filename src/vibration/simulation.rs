@@ -183,8 +183,6 @@ impl SeatedVibration {
         system.derivative(&self.y, &self.input, Hysteresis::Active(&self.memory), &mut self.dy, &mut self.loads);
     }
 
-
-
     /// Absolute acceleration, floor axes, of a body-local site.
     pub fn acceleration(&self, body: usize, site: Vec2) -> Vec2 {
         let s = &self.occupant.system;

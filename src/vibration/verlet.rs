@@ -43,12 +43,15 @@ struct Damping {
     order: Vec<usize>,
 }
 
-/// `L Lᵀ = M + h/2 C` in `Damping::order`, as its two substitutions.
+/// `L Lᵀ = M + h/2 C`, `L` in `Damping::order`, as its two substitutions.
 #[derive(Debug)]
 struct KickFactor {
     h: f64,
-    /// `1/L_ii`.
+    /// Per velocity: `1/L_ii` of its row `i`, and where it lives in the
+    /// grouped buffers of `forward` and `backward`.
     inverse_diagonal: Vec<f64>,
+    forward_place: Vec<usize>,
+    backward_place: Vec<usize>,
     /// `D⁻¹ L`, and `D⁻¹ Lᵀ` with rows and columns reversed (so that both
     /// are lower triangles, solved forward), `D` the diagonal of `L`.
     forward: Substitution,
@@ -174,13 +177,23 @@ impl Damping {
         let p = &self.order;
         let w = DMatrix::from_fn(n, n, |i, j| 0.5 * h * self.matrix[(p[i], p[j])] + if i == j { self.mass[p[i]] } else { 0.0 });
         let l = w.cholesky()?.unpack();
+        let (forward, backward) = (Substitution::new(&l, |i, j| (i, j)), Substitution::new(&l, |i, j| (n - 1 - j, n - 1 - i)));
         Some(KickFactor {
             h,
-            inverse_diagonal: l.diagonal().iter().map(|d| 1.0 / d).collect(),
-            forward: Substitution::new(&l, |i, j| (i, j)),
-            backward: Substitution::new(&l, |i, j| (n - 1 - j, n - 1 - i)),
+            inverse_diagonal: by_velocity(p, |i| 1.0 / l[(i, i)]),
+            forward_place: by_velocity(p, |i| forward.place[i]),
+            backward_place: by_velocity(p, |i| backward.place[n - 1 - i]),
+            forward,
+            backward,
         })
     }
+}
+
+/// `row(i)` for every row `i` of the factor, stored at its velocity `order[i]`.
+fn by_velocity<T: Copy + Default>(order: &[usize], row: impl Fn(usize) -> T) -> Vec<T> {
+    let mut values = vec![T::default(); order.len()];
+    order.iter().enumerate().for_each(|(i, &v)| values[v] = row(i));
+    values
 }
 
 /// Greedy minimum degree on the graph of `matrix`'s nonzeros: the next
@@ -204,23 +217,22 @@ fn minimum_degree_order(matrix: &DMatrix<f64>) -> Vec<usize> {
 }
 
 impl KickFactor {
-    /// Solve `L Lᵀ x = b` in place (`b` in `Damping::order`), in the grouped
+    /// Solve `(M + h/2 C) x = b` in place (`b` by velocity), in the grouped
     /// buffers `work`.
     fn solve(&self, b: &mut [f64], work: &mut [Vec<f64>; 2]) {
-        let n = b.len();
         let [forward, backward] = work;
         forward.resize(self.forward.len(), 0.0);
         backward.resize(self.backward.len(), 0.0);
-        for i in 0..n {
-            forward[self.forward.place[i]] = b[i] * self.inverse_diagonal[i];
+        for (v, x) in b.iter().enumerate() {
+            forward[self.forward_place[v]] = x * self.inverse_diagonal[v];
         }
         self.forward.solve(forward);
-        for i in 0..n {
-            backward[self.backward.place[n - 1 - i]] = forward[self.forward.place[i]] * self.inverse_diagonal[i];
+        for v in 0..b.len() {
+            backward[self.backward_place[v]] = forward[self.forward_place[v]] * self.inverse_diagonal[v];
         }
         self.backward.solve(backward);
-        for i in 0..n {
-            b[i] = backward[self.backward.place[n - 1 - i]];
+        for (v, x) in b.iter_mut().enumerate() {
+            *x = backward[self.backward_place[v]];
         }
     }
 }
@@ -245,8 +257,8 @@ struct StepBuffers {
     /// `dy/dt` at `middle`, its accelerations replaced by the step's mean
     /// acceleration `Δv/h` (what the step applied).
     mean: Vec<f64>,
-    /// The kick's right-hand side and solution, in `Damping::order`, and
-    /// the kick factor's grouped buffers.
+    /// The kick's right-hand side and solution, and the kick factor's
+    /// grouped buffers.
     kick: Vec<f64>,
     grouped: [Vec<f64>; 2],
     loads: Loads,
@@ -335,12 +347,12 @@ impl Verlet {
         system.derivative(&step.middle, &input(0.5 * h), Hysteresis::Active(memory), &mut step.mean, &mut step.loads);
         system.remember(&step.loads, memory);
         // (M + h/2 C) Δv = h M a.
-        for (b, &i) in step.kick.iter_mut().zip(&damping.order) {
-            *b = h * damping.mass[i] * step.mean[nv + i];
+        for (b, (m, a)) in step.kick.iter_mut().zip(damping.mass.iter().zip(&step.mean[nv..2 * nv])) {
+            *b = h * m * a;
         }
         factor.solve(&mut step.kick, &mut step.grouped);
         let per_h = 1.0 / h;
-        for (dv, &i) in step.kick.iter().zip(&damping.order) {
+        for (i, dv) in step.kick.iter().enumerate() {
             y[nv + i] += dv;
             step.mean[nv + i] = dv * per_h;
         }
@@ -358,7 +370,7 @@ mod tests {
     use super::*;
     use crate::vibration::simulation::tests::settled;
 
-    /// The sparse factor in its elimination order solves what a dense solve
+    /// The sparse factor (in its elimination order) solves what a dense solve
     /// of `M + h/2 C` does, for both seats (the car seat's cushion and
     /// backrest couple many bodies through their contacts).
     #[test]
@@ -374,10 +386,10 @@ mod tests {
             let w = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&damping.mass)) + &damping.matrix * (0.5 * h);
             let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
             let expected = w.lu().solve(&nalgebra::DVector::from_column_slice(&b)).unwrap();
-            let mut x: Vec<f64> = damping.order.iter().map(|&i| b[i]).collect();
+            let mut x = b.clone();
             damping.factor(h).unwrap().solve(&mut x, &mut Default::default());
-            for (k, &i) in damping.order.iter().enumerate() {
-                assert!((x[k] - expected[i]).abs() <= 1e-9 * expected.amax(), "{name}: component {i}: {} against {}", x[k], expected[i]);
+            for i in 0..n {
+                assert!((x[i] - expected[i]).abs() <= 1e-9 * expected.amax(), "{name}: component {i}: {} against {}", x[i], expected[i]);
             }
         }
     }
