@@ -33,9 +33,13 @@ pub enum ElementError {
     /// Reference Jacobian determinant `≤ 0` at a Gauss point (bad node order
     /// or degenerate geometry).
     DegenerateReference { gauss_point: usize, det_j0: f64 },
-    /// Current `det F ≤ 0` at a Gauss point (element turned inside out);
-    /// a Newton solver should cut back its increment.
+    /// Current `det F ≤ 0` (or not finite) at a Gauss point (element turned
+    /// inside out); a Newton solver should cut back its increment.
     Inverted { gauss_point: usize, det_f: f64 },
+    /// `F` so distorted at a Gauss point that `det C = det² F` is lost to
+    /// round-off in `C = FᵀF` (stretches of 10⁴ and more, only ever met on a
+    /// diverging Newton trial), so the materials cannot use `C⁻¹`.
+    Distorted { gauss_point: usize, det_f: f64 },
 }
 
 impl fmt::Display for ElementError {
@@ -53,6 +57,10 @@ impl fmt::Display for ElementError {
                     "inverted element: det F = {det_f:e} at Gauss point {gauss_point}"
                 )
             }
+            Self::Distorted { gauss_point, det_f } => write!(
+                f,
+                "element distorted beyond round-off (det F = {det_f:e}) at Gauss point {gauss_point}"
+            ),
         }
     }
 }
@@ -185,8 +193,11 @@ fn point_kinematics<S: Shape<N>, const N: usize>(
     let grads = dn.map(|g| j0_inv_t * g);
     let f = (0..N).fold(Matrix3::identity(), |f, a| f + u[a] * grads[a].transpose());
     let det_f = f.determinant();
-    if det_f <= 0.0 {
+    if !(det_f > 0.0) {
         return Err(ElementError::Inverted { gauss_point, det_f });
+    }
+    if !((f.transpose() * f).determinant() > 0.5 * det_f * det_f) {
+        return Err(ElementError::Distorted { gauss_point, det_f });
     }
     Ok(PointKinematics {
         grads,

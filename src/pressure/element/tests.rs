@@ -250,7 +250,7 @@ fn rigid_body_rotation_gives_zero_internal_force() {
 }
 
 #[test]
-fn inverted_and_degenerate_elements_are_reported() {
+fn inverted_distorted_and_degenerate_elements_are_reported() {
     let x0 = distorted_tet10(&mut Rng::new(31));
     let mat = NeoHookean::from_young_poisson(3.0e4, 0.45);
     let flip = Matrix3::from_diagonal(&Vector3::new(-1.0, 1.0, 1.0));
@@ -258,6 +258,18 @@ fn inverted_and_degenerate_elements_are_reported() {
     assert!(matches!(
         with_stiffness(tet10_internal_force, &x0, &u, &mat),
         Err(ElementError::Inverted { .. })
+    ));
+    // A diverging Newton trial's shear of 10¹³ (det F = 1): C = FᵀF loses
+    // its determinant to round-off, an error rather than a material panic.
+    let shear = Matrix3::new(1.0, 4e13, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+    let u = x0.map(|x| (shear - Matrix3::identity()) * x);
+    assert!(matches!(
+        with_stiffness(tet10_internal_force, &x0, &u, &mat),
+        Err(ElementError::Distorted { .. })
+    ));
+    assert!(matches!(
+        tet10_internal_force(&x0, &u, &mat, None),
+        Err(ElementError::Distorted { .. })
     ));
     let mirrored = x0.map(|x| flip * x);
     let zero = [Vector3::zeros(); 10];
