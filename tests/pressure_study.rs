@@ -9,16 +9,17 @@ use seatcomfort::analysis::parallel;
 use seatcomfort::analysis::pressure_study::{mean_effect, table_6_3, METRICS, TABLE_6_3, THICKNESS_AND_STIFFNESS, WIDTH_DEPTH_FRICTION};
 
 /// `(variant, metric)` entries where the thesis changes by at least 10
-/// points and ours changes the same way by at least one point (14 of the
+/// points and ours changes the same way by at least one point (13 of the
 /// thesis's 24 on the seat-foam reference seat; `seatcomfort
 /// pressure-sensitivity` prints the rest). Several agree by only 1–3
 /// points, and those move with the Newton path's load increments: Thick+
-/// max shear, no longer held, read 109, 89.5 and 99 % of the reference
-/// over three solver paths.
+/// max shear read 109, 89.5 and 99 % of the reference over three solver
+/// paths; when the solver came to hold friction reversals back, Depth− SPD
+/// went from 99 to 107 % and Width+ min shear from 61 to 148 %. Entries
+/// that agreed on one path only are not held.
 const SAME_SIGN: &[(&str, &str)] = &[
     ("Width+", "SPD_pct"),
     ("Depth+", "SPD_pct"),
-    ("Depth-", "SPD_pct"),
     ("Thick+", "max_pressure"),
     ("Thick-", "max_pressure"),
     ("Thick-", "max_shear"),

@@ -12,7 +12,9 @@
 //!    `−K_fp Δu_p` (instead of jumping the constrained nodes, which could
 //!    invert the elements next to them);
 //! 2. Newton iterations with a sparse direct solve (`L D Lᵀ`-preconditioned GMRES, LU fallback)
-//!    and a backtracking line search on the residual norm;
+//!    and a backtracking line search on the residual norm, first along the
+//!    step with the sliding nodes' friction reversals held back
+//!    ([`ContactInterface::limit_slip_reversal`]);
 //! 3. convergence when both the free-DOF residual and the iterate
 //!    correction are small relative to the force level and to the
 //!    increment's displacement;
@@ -43,6 +45,12 @@ use std::fmt;
 
 /// Residual relative to the force scale that counts as round-off.
 const ROUND_OFF: f64 = 1e-12;
+
+/// Halvings of a search that may end without a point (the step with the
+/// friction reversals held back, where the Newton step is searched next).
+/// On the 20 mm soft-cushion settle, 2 gave 43 Newton iterations, 6 gave 46
+/// and 1 gave 50.
+const DECREASE_HALVINGS: usize = 2;
 
 /// Solves of the full load on a new contact pairing, at most.
 const REPAIR_PASSES: usize = 4;
@@ -451,6 +459,7 @@ impl NewtonSolver {
         let mut delta = vec![0.0; ndof];
         let mut trial = vec![0.0; ndof];
         let mut d = vec![0.0; ndof];
+        let mut limited = vec![0.0; ndof];
         let mut norm = free_norm(&work.residual, &work.constraints);
         let mut first_norm = f64::MIN_POSITIVE;
         for iteration in 0..opts.max_iterations {
@@ -487,8 +496,31 @@ impl NewtonSolver {
             if predictor {
                 delta.iter_mut().zip(&d).for_each(|(x, di)| *x += di);
             }
-            let (alpha, new_norm, scale) =
-                self.line_search(work, u, &delta, &mut trial, lambda, norm, predictor)?;
+            // The step with the friction reversals held back is searched
+            // first; where no point of it lowers the residual, the Newton
+            // step is searched as it is.
+            limited.copy_from_slice(&delta);
+            let reversals = !predictor && work.limit_slip_reversal(u, motion, &mut limited, &mut trial);
+            let limited_step = if reversals {
+                let decrease = Acceptance::Decrease;
+                self.line_search(work, u, &limited, &mut trial, lambda, norm, decrease)?
+            } else {
+                None
+            };
+            let acceptance = if predictor {
+                Acceptance::Evaluable
+            } else {
+                Acceptance::DecreaseOrSmallest
+            };
+            let (alpha, new_norm, scale) = match limited_step {
+                Some(taken) => {
+                    std::mem::swap(&mut delta, &mut limited);
+                    taken
+                }
+                None => self
+                    .line_search(work, u, &delta, &mut trial, lambda, norm, acceptance)?
+                    .expect("only a search for a decrease can end without a point"),
+            };
             std::mem::swap(u, &mut trial);
             norm = new_norm;
             let correction = alpha * delta.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -515,10 +547,10 @@ impl NewtonSolver {
     }
 
     /// Backtracking on `‖r_free‖`: halves `α` while an element fails or the
-    /// residual does not decrease (a predictor step only needs to be
-    /// evaluable: its reference residual belongs to other prescribed values).
-    /// Trials are residual-only; the accepted point is evaluated again with
-    /// its tangent (the same residual), which is left in `work`.
+    /// point is not acceptable. Trials are residual-only; the accepted point
+    /// is evaluated again with its tangent (the same residual), which is
+    /// left in `work`. `Ok(None)`: no acceptable point ([`Acceptance::Decrease`]
+    /// only).
     #[allow(clippy::too_many_arguments)]
     fn line_search(
         &self,
@@ -528,31 +560,51 @@ impl NewtonSolver {
         trial: &mut [f64],
         lambda: f64,
         norm: f64,
-        predictor: bool,
-    ) -> Result<(f64, f64, f64), IncrementFailure> {
+        acceptance: Acceptance,
+    ) -> Result<Option<(f64, f64, f64)>, IncrementFailure> {
         let mut alpha = 1.0;
         let mut last = IncrementFailure::NotFinite;
-        for halving in 0..=self.options.line_search_halvings {
-            trial
-                .iter_mut()
-                .zip(u.iter().zip(delta))
-                .for_each(|(t, (a, b))| *t = a + alpha * b);
-            work.model.rigid.place_slaves(&work.model.mesh.nodes, trial);
+        let halvings = match acceptance {
+            Acceptance::Decrease => DECREASE_HALVINGS,
+            _ => self.options.line_search_halvings,
+        };
+        for halving in 0..=halvings {
+            work.place(u, alpha, delta, trial);
             match evaluate(work, trial, lambda, false) {
                 Ok(scale) => {
                     let new_norm = free_norm(&work.residual, &work.constraints);
-                    let last_try = halving == self.options.line_search_halvings;
-                    if predictor || new_norm < norm || last_try {
+                    let last_try = halving == halvings;
+                    let accepted = match acceptance {
+                        Acceptance::Evaluable => true,
+                        Acceptance::Decrease => new_norm < norm,
+                        Acceptance::DecreaseOrSmallest => new_norm < norm || last_try,
+                    };
+                    if accepted {
                         evaluate(work, trial, lambda, true)?;
-                        return Ok((alpha, new_norm, scale));
+                        return Ok(Some((alpha, new_norm, scale)));
                     }
                 }
                 Err(f) => last = f,
             }
             alpha *= 0.5;
         }
-        Err(last)
+        match acceptance {
+            Acceptance::Decrease => Ok(None),
+            _ => Err(last),
+        }
     }
+}
+
+/// What a line-search point must achieve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Acceptance {
+    /// Only be evaluable: a predictor's reference residual belongs to other
+    /// prescribed values.
+    Evaluable,
+    /// A lower residual within [`DECREASE_HALVINGS`], or no point.
+    Decrease,
+    /// A lower residual, else the smallest step all the same.
+    DecreaseOrSmallest,
 }
 
 /// Residual `r = f_int + f_c − L f_ext` (all DOFs, rigid-body slaves
@@ -628,6 +680,30 @@ impl Work<'_, '_> {
     /// Load state at path fraction `lambda`.
     fn at(&self, lambda: f64) -> LoadState {
         self.from.towards(self.to, lambda)
+    }
+
+    /// `trial = u + alpha delta`, the rigid bodies' slave nodes placed.
+    fn place(&self, u: &[f64], alpha: f64, delta: &[f64], trial: &mut [f64]) {
+        trial
+            .iter_mut()
+            .zip(u.iter().zip(delta))
+            .for_each(|(t, (a, b))| *t = a + alpha * b);
+        self.model.rigid.place_slaves(&self.model.mesh.nodes, trial);
+    }
+
+    /// See [`ContactInterface::limit_slip_reversal`]; `true` if `delta`
+    /// changed.
+    fn limit_slip_reversal(
+        &self,
+        u: &[f64],
+        motion: f64,
+        delta: &mut [f64],
+        trial: &mut [f64],
+    ) -> bool {
+        let (x0, fixed) = (&self.model.mesh.nodes, self.constraints.fixed());
+        self.contacts.iter().fold(false, |any, c| {
+            c.limit_slip_reversal(x0, u, motion, fixed, delta, trial) | any
+        })
     }
 
     /// Sets `symmetric_part` to the tangent less the contacts' unsymmetric

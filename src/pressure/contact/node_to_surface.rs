@@ -547,6 +547,56 @@ impl ContactInterface for NodeToSurface {
         removed
     }
 
+    /// With a stick penalty far stiffer than the tissue, a node's stick
+    /// region (slips within `μ p / ε_T`, micrometres) is much narrower than
+    /// a Newton step. A sliding node has no tangent stiffness along its slip,
+    /// so a step that should bring it to rest overshoots and reverses its
+    /// friction; the next reverses it back, and the line search only halves
+    /// the overshoot at each iteration. Moving such a node to the stick
+    /// centre (no slip since the last increment, the committed traction)
+    /// lets the next iteration see it sticking; a node that really slides
+    /// the other way leaves it in that iteration. The equilibrium reached is
+    /// the same, as the step only changes the path within the increment.
+    fn limit_slip_reversal(
+        &self,
+        x0: &[Vector3<f64>],
+        u: &[f64],
+        lambda: f64,
+        fixed: &[bool],
+        delta: &mut [f64],
+        trial: &mut [f64],
+    ) -> bool {
+        if self.settings.friction == 0.0 {
+            return false;
+        }
+        trial
+            .iter_mut()
+            .zip(u.iter().zip(delta.iter()))
+            .for_each(|(t, (a, d))| *t = a + d);
+        let mut changed = false;
+        for s in &self.slaves {
+            let dofs = 3 * s.node..3 * s.node + 3;
+            if fixed[dofs.clone()].iter().any(|&f| f) {
+                continue;
+            }
+            let sliding = self
+                .pair(s, x0, u, lambda)
+                .and_then(|pair| self.response(s, &pair))
+                .filter(|r| !r.sticking);
+            let (Some(now), Some(next)) = (sliding, self.pair(s, x0, trial, lambda)) else {
+                continue;
+            };
+            let n = next.normal;
+            let slip = (Matrix3::identity() - n * n.transpose()) * (next.relative - s.anchor);
+            let traction_trial = s.traction - slip * self.settings.tangential_penalty;
+            if (traction_trial - n * n.dot(&traction_trial)).dot(&now.shear) < 0.0 {
+                delta[dofs].iter_mut().zip(slip.iter()).for_each(|(d, s)| *d -= s);
+                changed = true;
+            }
+        }
+        changed
+    }
+
     fn augment(&mut self, x0: &[Vector3<f64>], u: &[f64], lambda: f64) -> bool {
         let penetration = self
             .active(x0, u, lambda)

@@ -1,6 +1,7 @@
 //! Contact verification: gap derivatives and contact tangents against
 //! central differences; a block pressed on a rigid plane; Hertz contact of a
-//! paraboloid; stick and slip under Coulomb friction; two deformable blocks.
+//! paraboloid; stick and slip under Coulomb friction; a Newton step held
+//! back where it would reverse the slip; two deformable blocks.
 
 use super::gap::triangle_gap;
 use super::*;
@@ -432,6 +433,46 @@ fn friction_sticks_below_and_slips_above_coulomb_limit() {
         sol.steps.iter().any(|s| s.unsymmetric_solves > 0),
         "sliding tangent is unsymmetric"
     );
+}
+
+/// A Newton step that would turn the friction of the sliding base nodes of
+/// the friction block round moves them to their stick centre instead (no
+/// slip since the last commit, the step's normal part kept); a step that
+/// keeps them sliding, or one on fixed DOFs, is left as it is.
+#[test]
+fn a_step_reversing_the_slip_is_held_at_the_stick_centre() {
+    let (model, contact) = friction_block(0.0, None);
+    let (x0, base) = (&model.mesh.nodes, &model.mesh.node_sets["z-"]);
+    // Pressed 10 µm into the floor (1 kPa), slid 0.1 mm along x: the trial
+    // traction ε_T·0.1 mm = 10 kPa is far beyond μp = 0.3 kPa.
+    let mut u = vec![0.0; model.dof_count()];
+    for &n in base {
+        u[3 * n] = 1e-4;
+        u[3 * n + 2] = -1e-5;
+    }
+    let step = |dx: f64| {
+        let mut delta = vec![0.0; u.len()];
+        for &n in base {
+            delta[3 * n..3 * n + 3].copy_from_slice(&[dx, 1e-6, -1e-6]);
+        }
+        delta
+    };
+    let (free, fixed) = (vec![false; u.len()], vec![true; u.len()]);
+    let mut trial = vec![0.0; u.len()];
+
+    let mut reversing = step(-2e-4);
+    assert!(contact.limit_slip_reversal(x0, &u, 1.0, &free, &mut reversing, &mut trial));
+    for &n in base {
+        let tangential = [0, 1].map(|i| u[3 * n + i] + reversing[3 * n + i]);
+        assert!(tangential.iter().all(|t| t.abs() < 1e-16), "{tangential:?}");
+        assert_eq!(reversing[3 * n + 2], -1e-6);
+    }
+    let mut onward = step(1e-4);
+    assert!(!contact.limit_slip_reversal(x0, &u, 1.0, &free, &mut onward, &mut trial));
+    assert_eq!(onward, step(1e-4));
+    let mut held = step(-2e-4);
+    assert!(!contact.limit_slip_reversal(x0, &u, 1.0, &fixed, &mut held, &mut trial));
+    assert_eq!(held, step(-2e-4));
 }
 
 /// An upper block `[0, 0.02]² × [0.01, 0.02]` (3 × 3 cells, face sets

@@ -114,18 +114,13 @@ fn rigid_reference() -> &'static SeatedResult {
 /// Thesis §5.4, §5.6.3: on a rigid surface the maximum pressure (at the
 /// mat's resolution, as the thesis read it) lies under the ischial
 /// tuberosities and is 36–86 kPa (thesis 57 kPa; the
-/// literature range of §5.7); the maximum AP interface shear is 10–30 kPa
-/// (thesis 19.5 kPa).
+/// literature range of §5.7). The shear is checked at 10 mm
+/// ([`buttocks_on_rigid_plane_10_mm`]).
 #[test]
 fn buttocks_on_rigid_plane() {
     let r = rigid_reference();
     assert_peaks_under_tuberosities(&case(Seat::RigidPlane, 0.025), r);
     assert!((36e3..86e3).contains(&r.max_pressure), "{}", r.max_pressure);
-    assert!(
-        (10e3..30e3).contains(&r.peak_shear_ap()),
-        "{}",
-        r.peak_shear_ap()
-    );
 }
 
 /// Thesis §5.6.2 (SD-RS): tissue stiffness ÷10 raises the maximum pressure
@@ -158,7 +153,7 @@ fn rigid_plane_with_tissue(factor: f64) -> SeatedResult {
 
 /// Thesis Fig. 5.7 (reference model, soft vs rigid seat): on the soft
 /// cushion the maximum (sensor) pressure drops (to 39 % in the thesis; the
-/// 25–60 % target is not met here: 80.9 %), the mean pressure to 65–95 % (80 %),
+/// 25–60 % target is not met here: 80.6 %), the mean pressure to 65–95 % (80 %),
 /// the contact area grows to 110–140 % (123 %) and the maximum shear
 /// drops (19.5 → 6.3 kPa). About 2 min.
 #[test]
@@ -177,10 +172,14 @@ fn soft_cushion_lowers_peak_pressure_and_spreads_contact() {
 }
 
 /// The thesis's 10 mm element size on the rigid plane (about 2 min): the
-/// peaks lie under the tuberosities, and the tissue von Mises stress under
-/// them is 25–75 kPa (thesis §5.6.3, Fig. 5.10: 40–50 kPa). The 25 mm mesh
-/// of the other tests reads about 12 kPa there: its elements are wider than
-/// the stress peak at the bone.
+/// peaks lie under the tuberosities, the tissue von Mises stress under
+/// them is 25–75 kPa (thesis §5.6.3, Fig. 5.10: 40–50 kPa) and the maximum
+/// AP interface shear 10–30 kPa (thesis §5.4: 19.5 kPa). The 25 mm mesh of
+/// the other tests reads about 12 kPa of von Mises stress there (its
+/// elements are wider than the stress peak at the bone) and 9–10 kPa of
+/// shear, which with friction's history also depends on the load
+/// increments (9.2 kPa in increments of 1/4 of the load, 9.7 kPa once they
+/// are 1/16 or finer).
 #[test]
 fn buttocks_on_rigid_plane_10_mm() {
     let c = case(Seat::RigidPlane, 0.01);
@@ -188,6 +187,8 @@ fn buttocks_on_rigid_plane_10_mm() {
     assert_peaks_under_tuberosities(&c, &r);
     let von_mises = r.peak_von_mises_under_tuberosities;
     assert!((25e3..75e3).contains(&von_mises), "{von_mises}");
+    let shear = r.peak_shear_ap();
+    assert!((10e3..30e3).contains(&shear), "{shear}");
 }
 
 
