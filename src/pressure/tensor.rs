@@ -73,27 +73,37 @@ pub fn symmetric_eigen(a: &Matrix3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
         }
         for (p, q) in [(0, 1), (1, 2), (0, 2)] {
             if d[(p, q)] != 0.0 {
-                let rot = jacobi_rotation(&d, p, q);
-                d = rot.transpose() * d * rot;
-                v *= rot;
+                jacobi_rotation(&mut d, &mut v, p, q);
             }
         }
     }
     (d.diagonal(), v)
 }
 
-/// Rotation in the `(p, q)` plane annihilating `d[(p, q)]`.
-fn jacobi_rotation(d: &Matrix3<f64>, p: usize, q: usize) -> Matrix3<f64> {
-    let theta = (d[(q, q)] - d[(p, p)]) / (2.0 * d[(p, q)]);
+/// `d ← Rᵀ d R`, `v ← v R` for the rotation `R` in the `(p, q)` plane that
+/// annihilates `d[(p, q)]`, updating only the entries it changes (the
+/// rows and columns `p` and `q`).
+fn jacobi_rotation(d: &mut Matrix3<f64>, v: &mut Matrix3<f64>, p: usize, q: usize) {
+    let dpq = d[(p, q)];
+    let theta = (d[(q, q)] - d[(p, p)]) / (2.0 * dpq);
     let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
     let c = 1.0 / (t * t + 1.0).sqrt();
     let s = t * c;
-    let mut rot = Matrix3::identity();
-    rot[(p, p)] = c;
-    rot[(q, q)] = c;
-    rot[(p, q)] = s;
-    rot[(q, p)] = -s;
-    rot
+    d[(p, p)] -= t * dpq;
+    d[(q, q)] += t * dpq;
+    d[(p, q)] = 0.0;
+    d[(q, p)] = 0.0;
+    let r = 3 - p - q;
+    let (drp, drq) = (d[(r, p)], d[(r, q)]);
+    d[(r, p)] = c * drp - s * drq;
+    d[(r, q)] = s * drp + c * drq;
+    d[(p, r)] = d[(r, p)];
+    d[(q, r)] = d[(r, q)];
+    for k in 0..3 {
+        let (vkp, vkq) = (v[(k, p)], v[(k, q)]);
+        v[(k, p)] = c * vkp - s * vkq;
+        v[(k, q)] = s * vkp + c * vkq;
+    }
 }
 
 #[cfg(test)]
