@@ -86,6 +86,11 @@ pub struct SolverOptions {
     pub line_search_halvings: usize,
     /// Augmented Lagrangian passes per increment.
     pub max_augmentations: usize,
+    /// Threads of the sparse `L D Lᵀ` factorization (1: no thread is
+    /// started). It pays off on fine meshes only: on the 10 mm seated model
+    /// two threads factor in 1.17 s instead of 1.57 s; on the 20 mm one, no
+    /// gain.
+    pub factorization_threads: usize,
 }
 
 impl SolverOptions {
@@ -102,6 +107,7 @@ impl SolverOptions {
         displacement_tolerance: 1e-8,
         line_search_halvings: 6,
         max_augmentations: 20,
+        factorization_threads: 1,
     };
 }
 
@@ -337,6 +343,7 @@ impl NewtonSolver {
             evaluation_cost: SolveCost::default(),
         };
         self.linear.cost = SolveCost::default();
+        self.linear.threads = self.options.factorization_threads;
         let mut u = u0.to_vec();
         let first_step = if from == LoadState::UNLOADED {
             self.options.initial_step

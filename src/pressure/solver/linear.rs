@@ -46,6 +46,8 @@ pub struct LinearSolver {
     free: Option<FreeBlock>,
     symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
+    /// Threads of the `L D Lᵀ` factorization.
+    pub threads: usize,
     /// Factorizations and Krylov iterations since the caller last reset it.
     pub cost: SolveCost,
 }
@@ -67,6 +69,8 @@ struct SymmetricPart {
     symbolic: SymbolicCholesky<usize>,
     factor: Vec<f64>,
     stack: GlobalPodBuffer,
+    /// Threads of the numeric factorizations (the workspace is sized for them).
+    threads: usize,
 }
 
 impl LinearSolver {
@@ -128,8 +132,8 @@ impl LinearSolver {
         symmetric_part: &SparseMatrix,
         b: &mut [f64],
     ) -> Result<bool, String> {
-        if self.symmetric.is_none() {
-            self.symmetric = Some(SymmetricPart::new(k)?);
+        if self.symmetric.as_ref().map_or(true, |p| p.threads != self.threads) {
+            self.symmetric = Some(SymmetricPart::new(k, self.threads)?);
         }
         let part = self.symmetric.as_mut().expect("set above");
         let started = Instant::now();
@@ -193,7 +197,7 @@ impl FreeBlock {
 }
 
 impl SymmetricPart {
-    fn new(k: &SparseMatrix) -> Result<Self, String> {
+    fn new(k: &SparseMatrix, threads: usize) -> Result<Self, String> {
         let symbolic = factorize_symbolic_cholesky(
             k.symbolic(),
             Side::Lower,
@@ -202,13 +206,14 @@ impl SymmetricPart {
         )
         .map_err(|e| format!("symbolic LDLT: {e:?}"))?;
         let factor_req = symbolic
-            .factorize_numeric_ldlt_req::<f64>(false, Parallelism::None)
+            .factorize_numeric_ldlt_req::<f64>(false, parallelism(threads))
             .and_then(|r| r.try_or(symbolic.solve_in_place_req::<f64>(1)?))
             .map_err(|e| format!("LDLT workspace: {e:?}"))?;
         Ok(Self {
             factor: vec![0.0; symbolic.len_values()],
             stack: GlobalPodBuffer::new(factor_req),
             symbolic,
+            threads,
         })
     }
 
@@ -219,7 +224,7 @@ impl SymmetricPart {
             k.as_faer(),
             Side::Lower,
             Default::default(),
-            Parallelism::None,
+            parallelism(self.threads),
             PodStack::new(&mut self.stack),
         );
     }
@@ -231,6 +236,13 @@ impl SymmetricPart {
             Parallelism::None,
             PodStack::new(&mut self.stack),
         );
+    }
+}
+
+fn parallelism(threads: usize) -> Parallelism<'static> {
+    match threads {
+        0 | 1 => Parallelism::None,
+        n => Parallelism::Rayon(n),
     }
 }
 

@@ -1,7 +1,8 @@
 //! Solver verification: homogeneous large-strain compression against the
 //! analytic uniaxial-stress solutions, a TET10 cantilever against beam
-//! theory, self-weight of a laterally confined column, and a clear error
-//! for an impossible problem.
+//! theory, self-weight of a laterally confined column, a clear error for
+//! an impossible problem, and the same solution on one and two
+//! factorization threads.
 
 use super::*;
 use crate::pressure::assembly::Section;
@@ -287,4 +288,29 @@ fn orphan_nodes_are_held() {
     assert_eq!(model.orphan_nodes(), vec![8]);
     let sol = NewtonSolver::default().solve(&model, &mut []).unwrap();
     assert_eq!(&sol.u[24..], &[0.0; 3]);
+}
+
+/// The factorization's threads change how its sums are grouped, not the
+/// solution: a TET10 block under 20 % compression (about 4000 DOFs, large
+/// enough for faer to split supernodes) solved with one and two threads.
+#[test]
+fn factorization_threads_give_the_same_solution() {
+    let (a, h) = (0.02, 0.02);
+    let solve = |threads: usize| {
+        let mat = NeoHookean::from_young_poisson(3.0e4, 0.45);
+        let mut model = symmetric_block(ElementKind::Tet10, [6, 6, 6], a, h, Box::new(mat), 0.0);
+        model.prescribe("z+", 2, -0.2 * h);
+        let options = SolverOptions {
+            factorization_threads: threads,
+            ..Default::default()
+        };
+        NewtonSolver::new(options).solve(&model, &mut []).unwrap().u
+    };
+    let (serial, parallel) = (solve(1), solve(2));
+    let difference = serial
+        .iter()
+        .zip(&parallel)
+        .map(|(s, p)| (s - p).abs())
+        .fold(0.0, f64::max);
+    assert!(difference < 1e-12 * h, "{difference:e} m");
 }
