@@ -19,6 +19,10 @@
 //! sharing a node with it, all in the sparsity pattern from the start).
 //! Sliding further than that ring is not followed.
 //!
+//! A Newton step that would turn a sliding node's friction round is held
+//! back at the node's stick centre (`limit_slip_reversal`): the stick region
+//! is micrometres wide, the steps millimetres.
+//!
 //! Tangent: exact, the gap Hessian included; the friction part follows the
 //! tangent plane as a deformable master turns. The slip is measured at the
 //! committed projection `ξ` (a material point of the master), so the drift
