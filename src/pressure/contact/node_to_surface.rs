@@ -364,11 +364,8 @@ impl NodeToSurface {
         let mut sticking = true;
         if set.friction > 0.0 {
             let n = pair.normal;
+            let (w, trial) = self.elastic_predictor(s, pair);
             let p = Matrix3::identity() - n * n.transpose();
-            // trial = P w, w = t_committed − ε_T (relative − anchor): the
-            // elastic predictor in the current tangent plane.
-            let w = s.traction - (pair.relative - s.anchor) * set.tangential_penalty;
-            let trial = p * w;
             let limit = set.friction * pressure;
             // ∂trial/∂x: the relative motion, and the turning of the tangent
             // plane with a deformable master (∂n/∂x = rows 0–2 of the gap
@@ -400,6 +397,22 @@ impl NodeToSurface {
             shear,
             sticking,
         })
+    }
+
+    /// The friction's elastic predictor: `w = t_committed − ε_T (relative −
+    /// anchor)` and the trial traction `P w` in the pair's tangent plane.
+    fn elastic_predictor(&self, s: &Slave, pair: &Pair) -> (Vector3<f64>, Vector3<f64>) {
+        let n = pair.normal;
+        let w = s.traction - (pair.relative - s.anchor) * self.settings.tangential_penalty;
+        (w, (Matrix3::identity() - n * n.transpose()) * w)
+    }
+
+    /// The trial traction of a slave sliding at this pair (pressure on it,
+    /// trial outside the Coulomb cone), else `None`.
+    fn sliding_trial(&self, s: &Slave, pair: &Pair) -> Option<Vector3<f64>> {
+        let pressure = s.multiplier - self.settings.penalty * pair.g;
+        let trial = self.elastic_predictor(s, pair).1;
+        (pressure > 0.0 && trial.norm() > self.settings.friction * pressure).then_some(trial)
     }
 
     /// Active pairs (slave index, kinematics, response).
@@ -585,17 +598,13 @@ impl ContactInterface for NodeToSurface {
             if fixed[dofs.clone()].iter().any(|&f| f) {
                 continue;
             }
-            let sliding = self
-                .pair(s, x0, u, lambda)
-                .and_then(|pair| self.response(s, &pair))
-                .filter(|r| !r.sticking);
+            let sliding = self.pair(s, x0, u, lambda).and_then(|pair| self.sliding_trial(s, &pair));
             let (Some(now), Some(next)) = (sliding, self.pair(s, x0, trial, lambda)) else {
                 continue;
             };
-            let n = next.normal;
-            let slip = (Matrix3::identity() - n * n.transpose()) * (next.relative - s.anchor);
-            let traction_trial = s.traction - slip * self.settings.tangential_penalty;
-            if (traction_trial - n * n.dot(&traction_trial)).dot(&now.shear) < 0.0 {
+            if self.elastic_predictor(s, &next).1.dot(&now) < 0.0 {
+                let n = next.normal;
+                let slip = (Matrix3::identity() - n * n.transpose()) * (next.relative - s.anchor);
                 delta[dofs].iter_mut().zip(slip.iter()).for_each(|(d, s)| *d -= s);
                 changed = true;
             }
