@@ -19,7 +19,8 @@
 //!    correction are small relative to the force level and to the
 //!    increment's displacement;
 //! 4. augmented Lagrangian passes of the contact interfaces until their gap
-//!    tolerance holds, then the contact history is committed.
+//!    tolerance holds, each pass's gaps checked once the residual is within
+//!    `AUGMENTATION_TOLERANCE`, then the contact history is committed.
 //!
 //! A slave node sliding onto another master triangle is paired with it at
 //! the commit, so every increment is solved on the pairing of its start;
@@ -52,6 +53,12 @@ const ROUND_OFF: f64 = 1e-12;
 /// and 1 gave 50.
 const DECREASE_HALVINGS: usize = 2;
 
+/// Relative force residual at which the contact gaps are checked for an
+/// augmentation. It leaves an error in the gaps of about
+/// `1e-4 × 500 N / (10⁸ Pa/m × 1 cm²) = 5 µm`, 1 % of the seated model's
+/// gap tolerance.
+const AUGMENTATION_TOLERANCE: f64 = 1e-4;
+
 /// Solves of the full load on a new contact pairing, at most.
 const REPAIR_PASSES: usize = 4;
 
@@ -70,7 +77,7 @@ pub struct SolverOptions {
     pub min_step: f64,
     /// Largest increment.
     pub max_step: f64,
-    /// Newton iterations per increment.
+    /// Newton iterations per augmentation pass of an increment.
     pub max_iterations: usize,
     /// An increment converged in at most this many iterations grows `Δλ`.
     pub easy_iterations: usize,
@@ -299,6 +306,9 @@ struct Work<'a, 'b> {
     evaluation_cost: SolveCost,
     /// Threads of the element evaluations.
     threads: usize,
+    /// The last Newton step was a full one that cut the residual tenfold:
+    /// the next tangent is close to the last and may use its factor.
+    converging: bool,
 }
 
 impl NewtonSolver {
@@ -346,6 +356,7 @@ impl NewtonSolver {
             lu_solves: 0,
             evaluation_cost: SolveCost::default(),
             threads: self.options.threads,
+            converging: false,
         };
         self.linear.cost = SolveCost::default();
         self.linear.threads = self.options.threads;
@@ -432,6 +443,9 @@ impl NewtonSolver {
 
     /// Solves one increment from equilibrium `u0` to load factor `lambda`:
     /// the converged displacement, Newton iterations and augmentation passes.
+    /// The gaps are checked once the residual is within
+    /// [`AUGMENTATION_TOLERANCE`]; equilibrium to the options' tolerances is
+    /// sought only once they hold, and they are checked again there.
     fn increment(
         &mut self,
         work: &mut Work<'_, '_>,
@@ -440,42 +454,46 @@ impl NewtonSolver {
     ) -> Result<(Vec<f64>, usize, usize), IncrementFailure> {
         let mut u = u0.to_vec();
         let mut iterations = 0;
+        work.converging = false;
         for pass in 0..=self.options.max_augmentations {
-            iterations += self.newton(work, u0, &mut u, lambda)?;
-            let mut violated = false;
-            let motion = work.at(lambda).prescribed;
-            for c in work.contacts.iter_mut() {
-                violated |= c.augment(&work.model.mesh.nodes, &u, motion);
-            }
-            if !violated {
-                return Ok((u, iterations, pass));
+            evaluate(work, &u, lambda, true)?;
+            let budget = self.options.max_iterations;
+            let used = self.newton(work, u0, &mut u, lambda, Convergence::Gaps, budget)?;
+            iterations += used;
+            if !work.augment(&u, lambda) {
+                let equilibrium = Convergence::Equilibrium;
+                iterations += self.newton(work, u0, &mut u, lambda, equilibrium, budget - used)?;
+                if !work.augment(&u, lambda) {
+                    return Ok((u, iterations, pass));
+                }
             }
         }
         Err(IncrementFailure::GapTolerance)
     }
 
-    /// Newton iterations at fixed `lambda`. While the constrained DOFs have
-    /// not reached their prescribed values (the predictor, or a predictor
-    /// shortened by the line search), the missing part `d` enters as
-    /// `r + K d` and is added to the correction.
+    /// At most `max_iterations` Newton iterations at fixed `lambda` from `u`,
+    /// whose residual and tangent `work` holds, until `convergence`. While
+    /// the constrained DOFs have not reached their prescribed values (the
+    /// predictor, or a predictor shortened by the line search), the missing
+    /// part `d` enters as `r + K d` and is added to the correction.
     fn newton(
         &mut self,
         work: &mut Work<'_, '_>,
         u_start: &[f64],
         u: &mut Vec<f64>,
         lambda: f64,
+        convergence: Convergence,
+        max_iterations: usize,
     ) -> Result<usize, IncrementFailure> {
         let opts = self.options;
         let ndof = u.len();
-        evaluate(work, u, lambda, true)?;
         let mut delta = vec![0.0; ndof];
         let mut trial = vec![0.0; ndof];
         let mut d = vec![0.0; ndof];
         let mut limited = vec![0.0; ndof];
         let mut norm = free_norm(&work.residual, &work.constraints);
         let mut first_norm = f64::MIN_POSITIVE;
-        let mut converging = false;
-        for iteration in 0..opts.max_iterations {
+        for iteration in 0..max_iterations {
             let motion = work.at(lambda).prescribed;
             let predictor = work.constraints.remaining(motion, u, &mut d);
             if predictor {
@@ -501,7 +519,7 @@ impl NewtonSolver {
                     &work.tangent,
                     preconditioner,
                     work.constraints.fixed(),
-                    converging,
+                    work.converging,
                     &mut delta,
                 )
                 .map_err(IncrementFailure::LinearSolve)?;
@@ -538,7 +556,7 @@ impl NewtonSolver {
             std::mem::swap(u, &mut trial);
             // A full Newton step that cut the residual tenfold: the next
             // tangent is close to this one and may use its factor.
-            converging = alpha == 1.0 && limited_step.is_none() && new_norm < 0.1 * norm;
+            work.converging = alpha == 1.0 && limited_step.is_none() && new_norm < 0.1 * norm;
             norm = new_norm;
             let correction = alpha * delta.iter().map(|v| v * v).sum::<f64>().sqrt();
             let travel = u
@@ -550,9 +568,14 @@ impl NewtonSolver {
             let constrained = alpha == 1.0 || !predictor;
             // A residual at round-off is equilibrium whatever the correction
             // does (it can wander along a direction of almost no stiffness).
-            let settled = norm <= opts.force_tolerance * scale
-                && (correction <= opts.displacement_tolerance * travel.max(f64::MIN_POSITIVE)
-                    || norm <= ROUND_OFF * scale);
+            let settled = match convergence {
+                Convergence::Gaps => norm <= AUGMENTATION_TOLERANCE * scale,
+                Convergence::Equilibrium => {
+                    let small = opts.displacement_tolerance * travel.max(f64::MIN_POSITIVE);
+                    norm <= opts.force_tolerance * scale
+                        && (correction <= small || norm <= ROUND_OFF * scale)
+                }
+            };
             if constrained && settled {
                 return Ok(iteration + 1);
             }
@@ -610,6 +633,16 @@ impl NewtonSolver {
             _ => Err(last),
         }
     }
+}
+
+/// When a Newton pass ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Convergence {
+    /// The residual within [`AUGMENTATION_TOLERANCE`]: the gaps are known
+    /// well enough to decide on an augmentation.
+    Gaps,
+    /// The options' force and displacement tolerances.
+    Equilibrium,
 }
 
 /// What a line-search point must achieve.
@@ -706,6 +739,14 @@ impl Work<'_, '_> {
             .zip(u.iter().zip(delta))
             .for_each(|(t, (a, b))| *t = a + alpha * b);
         self.model.rigid.place_slaves(&self.model.mesh.nodes, trial);
+    }
+
+    /// Augments every contact at `u`; `true` if a gap tolerance was
+    /// exceeded (the multipliers then changed).
+    fn augment(&mut self, u: &[f64], lambda: f64) -> bool {
+        let motion = self.at(lambda).prescribed;
+        let x0 = &self.model.mesh.nodes;
+        self.contacts.iter_mut().fold(false, |any, c| c.augment(x0, u, motion) | any)
     }
 
     /// See [`ContactInterface::limit_slip_reversal`], with the proposed
