@@ -169,18 +169,22 @@ impl Model {
         (0..used.len()).filter(|&n| !used[n]).collect()
     }
 
-    /// Tangent over the sparsity pattern of the elements, the rigid bodies
-    /// (two pseudo-nodes each) and extra coupled node groups.
+    /// Sparsity pattern of the elements, the rigid bodies (two pseudo-nodes
+    /// each) and extra coupled node groups.
+    pub fn pattern(&self, extra: &[Vec<usize>]) -> SparseMatrix {
+        let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
+        let membranes = self.membrane_triangles().map(|(_, t)| t.as_slice());
+        let rigid = self.rigid.couplings(&self.mesh, extra);
+        let extra = extra.iter().chain(&rigid).map(Vec::as_slice).chain(membranes);
+        let pseudo_nodes = self.rigid.dof_count() / 3;
+        SparseMatrix::with_node_groups(self.mesh.nodes.len() + pseudo_nodes, elements.chain(extra))
+    }
+
+    /// Tangent over the [`Self::pattern`] of `extra`.
     pub fn tangent(&self, extra: &[Vec<usize>]) -> Tangent {
         let elements = (0..self.mesh.element_count()).map(|e| self.mesh.element(e));
         let membranes = || self.membrane_triangles().map(|(_, t)| t.as_slice());
-        let rigid = self.rigid.couplings(&self.mesh, extra);
-        let extra = extra.iter().chain(&rigid).map(Vec::as_slice).chain(membranes());
-        let pseudo_nodes = self.rigid.dof_count() / 3;
-        let matrix = SparseMatrix::with_node_groups(
-            self.mesh.nodes.len() + pseudo_nodes,
-            elements.clone().chain(extra),
-        );
+        let matrix = self.pattern(extra);
         let blocks = elements
             .chain(membranes())
             .flat_map(|nodes| matrix.block_starts(nodes))

@@ -22,6 +22,11 @@ pub trait ContactInterface {
     /// Node groups whose DOFs the interface couples (extra sparsity pattern).
     fn couplings(&self) -> Vec<Vec<usize>>;
 
+    /// The groups of [`Self::couplings`] that the tangent fills until the
+    /// next [`Self::commit`] for the slaves closer than `within` to their
+    /// master at `u`: each with the master it is paired with.
+    fn pairing(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64, within: f64) -> Vec<Vec<usize>>;
+
     /// Adds the contact residual and, if given, its tangent at displacement
     /// `u` and load factor `lambda`; `x0` are the reference node positions.
     fn add_force_and_tangent(

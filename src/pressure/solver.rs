@@ -11,7 +11,9 @@
 //!    prescribed-displacement increment entering the right-hand side as
 //!    `−K_fp Δu_p` (instead of jumping the constrained nodes, which could
 //!    invert the elements next to them);
-//! 2. Newton iterations with a sparse direct solve (`L D Lᵀ`-preconditioned GMRES, LU fallback)
+//! 2. Newton iterations with a sparse direct solve (`L D Lᵀ`-preconditioned
+//!    GMRES, LU fallback; the factor couples only the contact pairs within
+//!    `FACTOR_REACH` at the increment's start)
 //!    and a backtracking line search on the residual norm, first along the
 //!    step with the sliding nodes' friction reversals held back
 //!    ([`ContactInterface::limit_slip_reversal`]);
@@ -58,6 +60,14 @@ const DECREASE_HALVINGS: usize = 2;
 /// `1e-4 × 500 N / (10⁸ Pa/m × 1 cm²) = 5 µm`, 1 % of the seated model's
 /// gap tolerance.
 const AUGMENTATION_TOLERANCE: f64 = 1e-4;
+
+/// Reach of the factored contact couplings (m): each increment factors the
+/// tangent's pattern with only the slaves closer than this to their master
+/// at its start; the couplings of a slave that closes a wider gap during
+/// the increment are left to GMRES. `bench-fe --size 10`: factorizations of
+/// 0.58 instead of 0.80 s, 52.7 s instead of 63.8 / 63.5 s (10 mm: 55.6 s;
+/// 2 mm: 75 s, where GMRES needed 851 iterations instead of 358).
+const FACTOR_REACH: f64 = 0.005;
 
 /// Solves of the full load on a new contact pairing, at most.
 const REPAIR_PASSES: usize = 4;
@@ -383,6 +393,10 @@ impl NewtonSolver {
             };
             work.lu_solves = 0;
             work.unsymmetric_solves = 0;
+            let (x0, motion) = (&model.mesh.nodes, work.at(lambda).prescribed);
+            let contacts = work.contacts.iter();
+            let pairing = contacts.flat_map(|c| c.pairing(x0, &u, motion, FACTOR_REACH));
+            self.linear.factor_only(model.pattern(&pairing.collect::<Vec<_>>()));
             match self.increment(&mut work, &u, target) {
                 Ok((u_new, iterations, augmentations)) => {
                     u = u_new;

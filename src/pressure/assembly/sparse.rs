@@ -68,6 +68,22 @@ impl SparseMatrix {
         (Self { symbolic, values }, positions)
     }
 
+    /// The storage index in `of` of each entry stored here, where this
+    /// pattern is a part of `of`'s over the same DOFs; `None` if it is not.
+    pub fn positions_in(&self, of: &SparseMatrix) -> Option<Vec<usize>> {
+        let rows = self.symbolic.row_indices();
+        (0..self.dim())
+            .flat_map(|col| self.symbolic.col_range(col).map(move |p| (rows[p], col)))
+            .map(|(row, col)| of.position(row, col))
+            .collect()
+    }
+
+    /// Whether `other` stores the same entries.
+    pub fn same_pattern(&self, other: &SparseMatrix) -> bool {
+        let (a, b) = (&self.symbolic, &other.symbolic);
+        a.col_ptrs() == b.col_ptrs() && a.row_indices() == b.row_indices()
+    }
+
     /// Takes the values of the matrix `from` this one is a submatrix of, at
     /// the storage `positions` [`Self::principal_submatrix`] gave.
     pub fn gather_values(&mut self, from: &SparseMatrix, positions: &[usize]) {

@@ -522,6 +522,18 @@ impl ContactInterface for NodeToSurface {
         }
     }
 
+    fn pairing(&self, x0: &[Vector3<f64>], u: &[f64], lambda: f64, within: f64) -> Vec<Vec<usize>> {
+        match &self.master {
+            Master::RigidPlane { .. } => Vec::new(),
+            Master::Surface { triangles } => self
+                .slaves
+                .iter()
+                .filter(|s| self.pair(s, x0, u, lambda).is_some_and(|p| p.g < within))
+                .map(|s| std::iter::once(s.node).chain(triangles[s.segment]).collect())
+                .collect(),
+        }
+    }
+
     fn add_force_and_tangent(
         &self,
         x0: &[Vector3<f64>],

@@ -647,6 +647,15 @@ fn sliding_node_moves_on_to_the_neighbouring_triangle() {
         (gap_of_node4(&contact) - 0.17).abs() < 1e-12,
         "still paired with T0"
     );
+    // The factored pattern's groups: the slaves within reach, each with the
+    // triangle it is paired with.
+    let node4_pairing = |c: &NodeToSurface, within: f64| {
+        let groups = c.pairing(&mesh.nodes, &u, 1.0, within);
+        assert!(groups.iter().all(|g| couplings.contains(g)));
+        groups.into_iter().find(|g| g[0] == 4)
+    };
+    assert_eq!(node4_pairing(&contact, 1.0), Some(vec![4, 0, 1, 2]));
+    assert_eq!(node4_pairing(&contact, 0.1), None);
     contact.commit(&mesh.nodes, &u, 1.0);
     let expected = -0.01 / (1.0f64 + 2.0 * 0.09).sqrt(); // vertical 0.01 along n ∝ (0.3, −0.3, 1)
     assert!(
@@ -654,6 +663,7 @@ fn sliding_node_moves_on_to_the_neighbouring_triangle() {
         "gap {}",
         gap_of_node4(&contact)
     );
+    assert_eq!(node4_pairing(&contact, 0.1), Some(vec![4, 0, 2, 3]));
 }
 
 /// Imported mesh end to end: the hand-written MSH cube (two physical

@@ -25,7 +25,9 @@
 //! Symbolic factorizations depend only on the pattern, so each is computed
 //! once and reused by every iteration and load step; once the Newton
 //! iterates converge fast, GMRES is first tried on the last numeric factor
-//! too ([`STALE_KRYLOV`]).
+//! too ([`STALE_KRYLOV`]). The factored pattern may leave out couplings
+//! the tangent stores but does not fill ([`LinearSolver::factor_only`]):
+//! the contact candidates a slave is not paired with.
 
 use super::SolveCost;
 use crate::pressure::assembly::SparseMatrix;
@@ -65,6 +67,9 @@ const KRYLOV_TOLERANCE: f64 = 1e-6;
 #[derive(Default)]
 pub struct LinearSolver {
     free: Option<FreeBlock>,
+    /// What is factored of the tangent (see [`Self::factor_only`]); `None`:
+    /// its whole pattern.
+    factor_pattern: Option<SparseMatrix>,
     symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
     /// Threads of the `L D Lᵀ` factorization.
@@ -73,15 +78,16 @@ pub struct LinearSolver {
     pub cost: SolveCost,
 }
 
-/// The free DOFs' principal submatrices of `K` and `K_s`, with where their
-/// entries are stored in the full matrices.
+/// The free DOFs' principal submatrices of `K` and of `K_s` on the factor
+/// pattern, with where their entries are stored in the full matrices.
 struct FreeBlock {
     fixed: Vec<bool>,
     /// Full index of each free DOF.
     dofs: Vec<usize>,
     positions: Vec<usize>,
     k: SparseMatrix,
-    symmetric_part: SparseMatrix,
+    factored_positions: Vec<usize>,
+    factored: SparseMatrix,
 }
 
 /// Precision of a numeric `L D Lᵀ` factor.
@@ -111,6 +117,20 @@ struct SymmetricPart {
 }
 
 impl LinearSolver {
+    /// From the next solve on, factors only the entries of `pattern`, a part
+    /// of the tangent's pattern outside which the tangent is zero until the
+    /// next call: the contact candidates hold couplings that the present
+    /// pairing leaves empty, and they cost fill (20 mm seated model: the
+    /// factor has 5.7 million entries with every candidate, 4.8–5.2 with
+    /// every slave's pair, 3.1–3.8 with the pairs within 5 mm, 2.6 with no
+    /// contact coupling). A changed pattern is analysed anew.
+    pub fn factor_only(&mut self, pattern: SparseMatrix) {
+        if self.factor_pattern.as_ref().map_or(true, |p| !p.same_pattern(&pattern)) {
+            self.factor_pattern = Some(pattern);
+            self.free = None;
+        }
+    }
+
     /// Solves `K_ff x_f = b_f` over the DOFs not `fixed`, in place of `b`,
     /// and sets `x = 0` on the fixed DOFs; `symmetric_part` is the
     /// symmetric approximation of an unsymmetric `k` (`None`: `k` is
@@ -126,17 +146,14 @@ impl LinearSolver {
         b: &mut [f64],
     ) -> Result<Factorization, String> {
         if self.free.as_ref().map_or(true, |f| f.fixed != fixed) {
-            self.free = Some(FreeBlock::new(k, fixed));
+            self.free = Some(FreeBlock::new(k, fixed, self.factor_pattern.as_ref())?);
             (self.symmetric, self.lu) = (None, None);
         }
         let mut free = self.free.take().expect("set above");
         free.k.gather_values(k, &free.positions);
-        if let Some(s) = symmetric_part {
-            free.symmetric_part.gather_values(s, &free.positions);
-        }
-        let symmetric_part = symmetric_part.map(|_| &free.symmetric_part);
+        free.factored.gather_values(symmetric_part.unwrap_or(k), &free.factored_positions);
         let mut x: Vec<f64> = free.dofs.iter().map(|&d| b[d]).collect();
-        let solved = self.solve_block(&free.k, symmetric_part, reuse_factor, &mut x);
+        let solved = self.solve_block(&free.k, &free.factored, reuse_factor, &mut x);
         b.fill(0.0);
         free.dofs.iter().zip(&x).for_each(|(&d, &v)| b[d] = v);
         self.free = Some(free);
@@ -146,11 +163,11 @@ impl LinearSolver {
     fn solve_block(
         &mut self,
         k: &SparseMatrix,
-        symmetric_part: Option<&SparseMatrix>,
+        symmetric_part: &SparseMatrix,
         reuse_factor: bool,
         b: &mut [f64],
     ) -> Result<Factorization, String> {
-        let used = if self.solve_symmetric_part(k, symmetric_part.unwrap_or(k), reuse_factor, b)? {
+        let used = if self.solve_symmetric_part(k, symmetric_part, reuse_factor, b)? {
             Factorization::SymmetricPart
         } else {
             self.solve_lu(k, b)?;
@@ -174,7 +191,7 @@ impl LinearSolver {
         b: &mut [f64],
     ) -> Result<bool, String> {
         if self.symmetric.as_ref().map_or(true, |p| p.threads != self.threads) {
-            self.symmetric = Some(SymmetricPart::new(k, self.threads)?);
+            self.symmetric = Some(SymmetricPart::new(symmetric_part, self.threads)?);
         }
         let part = self.symmetric.as_mut().expect("set above");
         let reused = reuse_factor
@@ -222,16 +239,30 @@ impl LinearSolver {
 }
 
 impl FreeBlock {
-    fn new(k: &SparseMatrix, fixed: &[bool]) -> Self {
+    fn new(
+        k: &SparseMatrix,
+        fixed: &[bool],
+        pattern: Option<&SparseMatrix>,
+    ) -> Result<Self, String> {
         let free: Vec<bool> = fixed.iter().map(|f| !f).collect();
         let (block, positions) = k.principal_submatrix(&free);
-        Self {
+        let (factored, factored_positions) = match pattern {
+            None => (block.clone(), positions.clone()),
+            Some(pattern) => {
+                let outside = || "factor pattern outside the tangent's".to_owned();
+                let in_k = pattern.positions_in(k).ok_or_else(outside)?;
+                let (factored, in_pattern) = pattern.principal_submatrix(&free);
+                (factored, in_pattern.into_iter().map(|p| in_k[p]).collect())
+            }
+        };
+        Ok(Self {
             fixed: fixed.to_vec(),
             dofs: (0..fixed.len()).filter(|&d| free[d]).collect(),
             positions,
-            symmetric_part: block.clone(),
             k: block,
-        }
+            factored_positions,
+            factored,
+        })
     }
 }
 
@@ -499,6 +530,36 @@ mod tests {
             assert_eq!(solver.cost.factorizations, factorizations, "{diagonal}");
             assert!(residual(&k, &x, &b) <= KRYLOV_TOLERANCE * norm(&b), "{diagonal}");
         }
+    }
+
+    /// A chain of four nodes stored with every node pair coupled: factored
+    /// on the chain's pattern only, GMRES still solves to the Krylov
+    /// tolerance, also with a small entry outside it (a contact that closes
+    /// during the increment); a pattern with entries the tangent does not
+    /// store is refused.
+    #[test]
+    fn a_factor_pattern_leaves_out_the_empty_couplings() {
+        let chain = |p: usize, q: usize, outside: f64| match (p / 3).abs_diff(q / 3) {
+            0 => 4.0 + (p == q) as usize as f64 * 2.0,
+            1 => -1.0,
+            _ => outside,
+        };
+        let b: Vec<f64> = (0..12).map(|i| 1.0 + i as f64).collect();
+        let pattern = SparseMatrix::with_node_groups(4, [&[0, 1][..], &[1, 2], &[2, 3]]);
+        for outside in [0.0, 0.05] {
+            let k = dense(4, |p, q| chain(p, q, outside));
+            let mut solver = LinearSolver::default();
+            solver.factor_only(pattern.clone());
+            let mut x = b.clone();
+            solver.solve(&k, None, &[false; 12], false, &mut x).unwrap();
+            assert!(residual(&k, &x, &b) <= KRYLOV_TOLERANCE * norm(&b), "{outside}");
+        }
+        let mut solver = LinearSolver::default();
+        solver.factor_only(dense(4, |_, _| 0.0));
+        let narrow = SparseMatrix::with_node_groups(4, [&[0, 1][..]]);
+        let mut x = b.clone();
+        let error = solver.solve(&narrow, None, &[false; 12], false, &mut x).unwrap_err();
+        assert!(error.contains("factor pattern"), "{error}");
     }
 
     /// A pivot that single precision rounds to zero (`1 − 1e-10` is 1 in
