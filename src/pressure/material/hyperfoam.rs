@@ -123,8 +123,31 @@ impl Hyperfoam {
         }
     }
 
+    /// `Σ μ_i` if every `α_i = 2`: `g` is then the constant `Σ μ_i / 2`, so
+    /// the stretch part is `Σ μ_i (tr C − 3) / 2` with `S = Σ μ_i I` and no
+    /// tangent, and needs no spectral decomposition (the thesis's soft
+    /// cushion, [`crate::pressure::seated::soft_cushion_foam`]).
+    fn quadratic_stretch(&self) -> Option<f64> {
+        let quadratic = self.terms.iter().all(|t| t.alpha == 2.0);
+        quadratic.then(|| self.initial_shear_modulus())
+    }
+
+    /// Stretch-part stress `2 g(C)`.
+    fn stretch_stress_at(&self, c: &Matrix3<f64>) -> Matrix3<f64> {
+        match self.quadratic_stretch() {
+            Some(mu) => Matrix3::identity() * mu,
+            None => {
+                let (ev, q) = symmetric_eigen(c);
+                self.stretch_stress(&ev, &q)
+            }
+        }
+    }
+
     /// Stretch-part stress `2 g(C)` and tangent `4 ∂g/∂C` (Daleckii–Krein).
     fn stretch_response(&self, c: &Matrix3<f64>) -> (Matrix3<f64>, Matrix6<f64>) {
+        if let Some(mu) = self.quadratic_stretch() {
+            return (Matrix3::identity() * mu, Matrix6::zeros());
+        }
         let (ev, q) = symmetric_eigen(c);
         let theta = Matrix3::from_fn(|a, b| self.divided_difference(ev[a], ev[b]));
         (
@@ -177,14 +200,17 @@ fn spectral_tangent(q: &Matrix3<f64>, theta: &Matrix3<f64>) -> Matrix6<f64> {
 impl Material for Hyperfoam {
     fn energy(&self, f: &Matrix3<f64>) -> f64 {
         let c = f.transpose() * f;
-        let ev = symmetric_eigen(&c).0;
-        let stretch: f64 = self
-            .terms
-            .iter()
-            .map(|t| {
-                2.0 * t.mu / t.alpha.powi(2) * (ev.map(|ca| ca.powf(0.5 * t.alpha)).sum() - 3.0)
-            })
-            .sum();
+        let stretch = match self.quadratic_stretch() {
+            Some(mu) => 0.5 * mu * (c.trace() - 3.0),
+            None => {
+                let ev = symmetric_eigen(&c).0;
+                let term = |t: &HyperfoamTerm| {
+                    let sum: f64 = ev.map(|ca| ca.powf(0.5 * t.alpha)).sum();
+                    2.0 * t.mu / t.alpha.powi(2) * (sum - 3.0)
+                };
+                self.terms.iter().map(term).sum()
+            }
+        };
         stretch + self.volumetric(c.determinant()).w
     }
 
@@ -197,7 +223,6 @@ impl Material for Hyperfoam {
 
     fn stress(&self, f: &Matrix3<f64>) -> Matrix3<f64> {
         let c = f.transpose() * f;
-        let (ev, q) = symmetric_eigen(&c);
-        self.stretch_stress(&ev, &q) + invariant_stress(&c, &self.volumetric(c.determinant()))
+        self.stretch_stress_at(&c) + invariant_stress(&c, &self.volumetric(c.determinant()))
     }
 }

@@ -46,6 +46,16 @@ fn materials() -> Vec<(&'static str, Box<dyn Material>, f64)> {
             1e5,
         ),
         ("hyperfoam two-term", Box::new(test_foam()), 1e5),
+        (
+            "hyperfoam alpha = 2 (thesis soft cushion)",
+            Box::new(crate::pressure::seated::soft_cushion_foam()),
+            1e5,
+        ),
+        (
+            "hyperfoam alpha = 2, nu = 0.3",
+            Box::new(Hyperfoam::new(vec![HyperfoamTerm { mu: 1e5, alpha: 2.0, nu: 0.3 }])),
+            1e5,
+        ),
     ]
 }
 
