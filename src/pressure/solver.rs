@@ -106,9 +106,9 @@ pub struct SolverOptions {
     /// Threads of the element evaluations and of the sparse `L D Lᵀ`
     /// factorization (1: no thread is started). The assembled force and
     /// tangent are the same to the bit for any number; the factorization
-    /// groups its sums by thread. Threads pay off in the factorization on
-    /// fine meshes only: on the 10 mm seated model two threads factored in
-    /// 1.2 s instead of 1.57 s (double precision); on the 20 mm one, no gain.
+    /// groups its sums by thread. Threads pay off in the factorization of
+    /// large factors only, so smaller ones are factored on one
+    /// (`linear::PARALLEL_FACTOR_ENTRIES`).
     pub threads: usize,
 }
 

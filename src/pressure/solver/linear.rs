@@ -60,6 +60,13 @@ const MAX_KRYLOV: usize = 40;
 /// `--size 20`: 32 in 42 instead of 43 in 43, 6.4 / 6.3 s against
 /// 7.6 / 7.0 s alternating.
 const STALE_KRYLOV: usize = 6;
+/// Factor entries from which the numeric factorization runs on the
+/// solver's threads. Two threads against one on this 2-core machine
+/// (`bench-fe`, single precision): 0.55 against 0.62 s per factorization at
+/// 10 mm (34–36 million entries), 0.13–0.15 against 0.10 s at 15 mm
+/// (7–8.5 million), 0.053–0.065 against 0.040–0.044 s at 20 mm
+/// (3.1–3.8 million).
+const PARALLEL_FACTOR_ENTRIES: usize = 16_000_000;
 /// GMRES stops at `‖b − K x‖ ≤ KRYLOV_TOLERANCE ‖b‖`: an inexact Newton
 /// step whose error is far below the Newton tolerances' effect.
 const KRYLOV_TOLERANCE: f64 = 1e-6;
@@ -275,7 +282,7 @@ impl SymmetricPart {
             Default::default(),
         )
         .map_err(|e| format!("symbolic LDLT: {e:?}"))?;
-        let parallelism = parallelism(threads);
+        let parallelism = factor_parallelism(&symbolic, threads);
         let factor_req = symbolic
             .factorize_numeric_ldlt_req::<f64>(false, parallelism)
             .and_then(|r| r.try_or(symbolic.factorize_numeric_ldlt_req::<f32>(false, parallelism)?))
@@ -297,7 +304,8 @@ impl SymmetricPart {
     /// `L D Lᵀ` of `k`'s lower triangle in `precision`.
     fn factorize(&mut self, k: &SparseMatrix, precision: Precision) {
         (self.precision, self.factored) = (precision, true);
-        let (parallelism, stack) = (parallelism(self.threads), PodStack::new(&mut self.stack));
+        let parallelism = factor_parallelism(&self.symbolic, self.threads);
+        let stack = PodStack::new(&mut self.stack);
         match precision {
             Precision::Single => {
                 self.values_f32.clear();
@@ -359,6 +367,13 @@ fn preconditioned_gmres(
         b.copy_from_slice(&x);
     }
     converged
+}
+
+/// `threads` for the numeric factorization of `symbolic` if its factor has
+/// at least [`PARALLEL_FACTOR_ENTRIES`], else none.
+fn factor_parallelism(symbolic: &SymbolicCholesky<usize>, threads: usize) -> Parallelism<'static> {
+    let large = symbolic.len_values() >= PARALLEL_FACTOR_ENTRIES;
+    parallelism(if large { threads } else { 1 })
 }
 
 fn parallelism(threads: usize) -> Parallelism<'static> {
