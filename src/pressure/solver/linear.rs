@@ -77,6 +77,8 @@ pub struct LinearSolver {
     /// What is factored of the tangent (see [`Self::factor_only`]); `None`:
     /// its whole pattern.
     factor_pattern: Option<SparseMatrix>,
+    /// `factor_pattern` changed since `free` took it.
+    factor_pattern_changed: bool,
     symmetric: Option<SymmetricPart>,
     lu: Option<SymbolicLu<usize>>,
     /// Threads of the `L D Lᵀ` factorization.
@@ -134,7 +136,7 @@ impl LinearSolver {
     pub fn factor_only(&mut self, pattern: SparseMatrix) {
         if self.factor_pattern.as_ref().map_or(true, |p| !p.same_pattern(&pattern)) {
             self.factor_pattern = Some(pattern);
-            self.free = None;
+            self.factor_pattern_changed = true;
         }
     }
 
@@ -153,8 +155,14 @@ impl LinearSolver {
         b: &mut [f64],
     ) -> Result<Factorization, String> {
         if self.free.as_ref().map_or(true, |f| f.fixed != fixed) {
-            self.free = Some(FreeBlock::new(k, fixed, self.factor_pattern.as_ref())?);
+            self.free = Some(FreeBlock::new(k, fixed));
             (self.symmetric, self.lu) = (None, None);
+            self.factor_pattern_changed = true;
+        }
+        if std::mem::take(&mut self.factor_pattern_changed) {
+            let free = self.free.as_mut().expect("set above");
+            free.factor_on(k, self.factor_pattern.as_ref())?;
+            self.symmetric = None;
         }
         let mut free = self.free.take().expect("set above");
         free.k.gather_values(k, &free.positions);
@@ -246,30 +254,37 @@ impl LinearSolver {
 }
 
 impl FreeBlock {
-    fn new(
-        k: &SparseMatrix,
-        fixed: &[bool],
-        pattern: Option<&SparseMatrix>,
-    ) -> Result<Self, String> {
+    /// The block of `k`, factored on its whole pattern.
+    fn new(k: &SparseMatrix, fixed: &[bool]) -> Self {
         let free: Vec<bool> = fixed.iter().map(|f| !f).collect();
         let (block, positions) = k.principal_submatrix(&free);
-        let (factored, factored_positions) = match pattern {
-            None => (block.clone(), positions.clone()),
-            Some(pattern) => {
-                let outside = || "factor pattern outside the tangent's".to_owned();
-                let in_k = pattern.positions_in(k).ok_or_else(outside)?;
-                let (factored, in_pattern) = pattern.principal_submatrix(&free);
-                (factored, in_pattern.into_iter().map(|p| in_k[p]).collect())
-            }
-        };
-        Ok(Self {
+        Self {
             fixed: fixed.to_vec(),
             dofs: (0..fixed.len()).filter(|&d| free[d]).collect(),
+            factored_positions: positions.clone(),
+            factored: block.clone(),
             positions,
             k: block,
-            factored_positions,
-            factored,
-        })
+        }
+    }
+
+    /// Factors on the block of `pattern` (`None`: all of `k`'s) from now on.
+    fn factor_on(
+        &mut self,
+        k: &SparseMatrix,
+        pattern: Option<&SparseMatrix>,
+    ) -> Result<(), String> {
+        let Some(pattern) = pattern else {
+            (self.factored, self.factored_positions) = (self.k.clone(), self.positions.clone());
+            return Ok(());
+        };
+        let free: Vec<bool> = self.fixed.iter().map(|f| !f).collect();
+        let outside = || "factor pattern outside the tangent's".to_owned();
+        let in_k = pattern.positions_in(k).ok_or_else(outside)?;
+        let (factored, in_pattern) = pattern.principal_submatrix(&free);
+        self.factored_positions = in_pattern.into_iter().map(|p| in_k[p]).collect();
+        self.factored = factored;
+        Ok(())
     }
 }
 
