@@ -65,8 +65,8 @@ const AUGMENTATION_TOLERANCE: f64 = 1e-4;
 /// tangent's pattern with only the slaves closer than this to their master
 /// at its start; the couplings of a slave that closes a wider gap during
 /// the increment are left to GMRES. `bench-fe --size 10`: factorizations of
-/// 0.58 instead of 0.80 s, 52.7 s instead of 63.8 / 63.5 s (10 mm: 55.6 s;
-/// 2 mm: 75 s, where GMRES needed 851 iterations instead of 358).
+/// 0.58 instead of 0.80 s, 52.7 s instead of 63.8 / 63.5 s (a reach of
+/// 10 mm: 55.6 s; of 2 mm: 75 s, GMRES taking 851 iterations instead of 358).
 const FACTOR_REACH: f64 = 0.005;
 
 /// Solves of the full load on a new contact pairing, at most.

@@ -159,10 +159,10 @@ impl LinearSolver {
             (self.symmetric, self.lu) = (None, None);
             self.factor_pattern_changed = true;
         }
-        if std::mem::take(&mut self.factor_pattern_changed) {
+        if self.factor_pattern_changed {
             let free = self.free.as_mut().expect("set above");
             free.factor_on(k, self.factor_pattern.as_ref())?;
-            self.symmetric = None;
+            (self.symmetric, self.factor_pattern_changed) = (None, false);
         }
         let mut free = self.free.take().expect("set above");
         free.k.gather_values(k, &free.positions);
