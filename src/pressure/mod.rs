@@ -39,9 +39,9 @@
 //! * [`solver`]: quasi-static Newton–Raphson over a load factor with a
 //!   prescribed-displacement predictor, faer sparse `L D Lᵀ` (single
 //!   precision, double where that fails) of the tangent without the
-//!   friction's unsymmetric couplings preconditioning GMRES (LU as the
-//!   fallback; symbolic factorizations reused), element evaluations on
-//!   the solver's threads,
+//!   friction's unsymmetric couplings, on the pattern of the increment's
+//!   contact pairs, preconditioning GMRES (LU as the fallback; symbolic
+//!   factorizations reused), element evaluations on the solver's threads,
 //!   residual line search, adaptive load stepping and a
 //!   [`solver::SolveError`] instead of panics.
 //!
