@@ -172,7 +172,7 @@ pub enum IncrementFailure {
     TooManyIterations { residual: f64 },
     /// The contact gap tolerance still failed after the allowed passes.
     GapTolerance,
-    /// The contact pairing still changed after [`REPAIR_PASSES`] solves of
+    /// The contact pairing still changed after `REPAIR_PASSES` (4) solves of
     /// the full load.
     ContactPairing,
 }
