@@ -601,10 +601,10 @@ impl NewtonSolver {
     }
 
     /// Backtracking on `‖r_free‖`: halves `α` while an element fails or the
-    /// point is not acceptable. Trials are residual-only; the accepted point
-    /// is evaluated again with its tangent (the same residual), which is
-    /// left in `work`. `Ok(None)`: no acceptable point ([`Acceptance::Decrease`]
-    /// only).
+    /// point is not acceptable. Trials are residual-only (but for the full
+    /// step after a fast-converging one); the accepted point is evaluated
+    /// again with its tangent (the same residual), which is left in `work`.
+    /// `Ok(None)`: no acceptable point ([`Acceptance::Decrease`] only).
     #[allow(clippy::too_many_arguments)]
     fn line_search(
         &self,
@@ -624,7 +624,11 @@ impl NewtonSolver {
         };
         for halving in 0..=halvings {
             work.place(u, alpha, delta, trial);
-            match evaluate(work, trial, lambda, false) {
+            // After a fast-converging step the full Newton step is nearly
+            // always taken: its tangent is evaluated with its residual.
+            let likely = work.converging && acceptance != Acceptance::Decrease;
+            let with_tangent = halving == 0 && likely;
+            match evaluate(work, trial, lambda, with_tangent) {
                 Ok(scale) => {
                     let new_norm = free_norm(&work.residual, &work.constraints);
                     let last_try = halving == halvings;
@@ -634,7 +638,9 @@ impl NewtonSolver {
                         Acceptance::DecreaseOrSmallest => new_norm < norm || last_try,
                     };
                     if accepted {
-                        evaluate(work, trial, lambda, true)?;
+                        if !with_tangent {
+                            evaluate(work, trial, lambda, true)?;
+                        }
                         return Ok(Some((alpha, new_norm, scale)));
                     }
                 }
