@@ -500,6 +500,11 @@ fn triangle_rings(triangles: &[[usize; 3]], nodes: usize) -> Vec<Vec<usize>> {
         .collect()
 }
 
+/// The nodes a slave's pair with a master triangle couples.
+fn pair_nodes(slave: usize, triangle: [usize; 3]) -> Vec<usize> {
+    std::iter::once(slave).chain(triangle).collect()
+}
+
 impl ContactInterface for NodeToSurface {
     fn couplings(&self) -> Vec<Vec<usize>> {
         match &self.master {
@@ -514,10 +519,7 @@ impl ContactInterface for NodeToSurface {
             Master::Surface { triangles } => self
                 .slaves
                 .iter()
-                .flat_map(|s| {
-                    let group = |&k: &usize| std::iter::once(s.node).chain(triangles[k]).collect();
-                    s.candidates.iter().map(group)
-                })
+                .flat_map(|s| s.candidates.iter().map(|&k| pair_nodes(s.node, triangles[k])))
                 .collect(),
         }
     }
@@ -529,7 +531,7 @@ impl ContactInterface for NodeToSurface {
                 .slaves
                 .iter()
                 .filter(|s| self.pair(s, x0, u, lambda).is_some_and(|p| p.g < within))
-                .map(|s| std::iter::once(s.node).chain(triangles[s.segment]).collect())
+                .map(|s| pair_nodes(s.node, triangles[s.segment]))
                 .collect(),
         }
     }

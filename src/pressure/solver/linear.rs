@@ -3,8 +3,8 @@
 //! correction, and leaving their rows and columns out of the factored
 //! pattern saves the fill their structural couplings would cost. On the
 //! 20 mm seated model that block has 15 178 of 19 068 DOFs, and its
-//! `L D Lᵀ` 5.9 instead of 8.9 million entries (0.13 s instead of 0.23 s in
-//! double precision).
+//! `L D Lᵀ` 5.9 instead of 8.9 million entries with every contact candidate
+//! in the pattern (0.13 s instead of 0.23 s in double precision).
 //!
 //! The tangent `K` is indefinite (contact and rigid-load terms) and, with
 //! friction, unsymmetric (sliding nodes, a deformable master's turning
