@@ -471,12 +471,12 @@ impl SeatedCase {
     }
 
     /// Solves the case and evaluates the seat pressure.
-    pub fn solve(&self) -> Result<SeatedResult, SolveError> {
+    pub fn solve(&self) -> Result<SeatedResult, SettleError> {
         self.solve_with_fields().map(|(result, _)| result)
     }
 
     /// Solves the case; the results and the fields behind them.
-    pub fn solve_with_fields(&self) -> Result<(SeatedResult, SeatedFields), SolveError> {
+    pub fn solve_with_fields(&self) -> Result<(SeatedResult, SeatedFields), SettleError> {
         let settled = self.settle()?;
         let result = settled.result();
         let fields = settled.into_fields();
@@ -484,10 +484,12 @@ impl SeatedCase {
     }
 
     /// Lets the occupant settle under gravity (load factor 1).
-    pub fn settle(&self) -> Result<Settled, SolveError> {
+    pub fn settle(&self) -> Result<Settled, SettleError> {
         let (model, mut contact) = self.build();
         let mut solver = NewtonSolver::new(self.solver);
-        let sol = solver.solve(&model, &mut [&mut contact])?;
+        let sol = solver
+            .solve(&model, &mut [&mut contact])
+            .map_err(|solve| SettleError::new(&model, solve))?;
         Ok(Settled {
             case: self.clone(),
             model,
@@ -548,6 +550,89 @@ impl SeatedCase {
             (c.x.abs() - x_it).hypot(c.y) < 0.04 && c.z < p.tissue_under_tuberosities
         })
     }
+}
+
+/// Why an occupant did not settle on a seat: the solver's failure and,
+/// where it carried part of the weights, what the occupant reached there,
+/// so that a seat too soft or too thin for the occupant shows as such.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SettleError {
+    pub solve: SolveError,
+    pub reached: Option<PartlySettled>,
+}
+
+/// The last equilibrium of a settle that failed on the way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PartlySettled {
+    /// Fraction of the weights carried.
+    pub load_fraction: f64,
+    /// Vertical displacement of the pelvis (m, negative down).
+    pub pelvis_settlement: f64,
+    /// Least height of the cushion's top above its support, as a fraction of
+    /// the unloaded height there (`None` on the rigid plane).
+    pub cushion_height_left: Option<f64>,
+}
+
+impl SettleError {
+    fn new(model: &Model, solve: SolveError) -> Self {
+        let reached = match &solve {
+            SolveError::StepTooSmall { lambda, equilibrium, .. } if *lambda > 0.0 => {
+                Some(PartlySettled {
+                    load_fraction: *lambda,
+                    pelvis_settlement: equilibrium[model.rigid_dof(0, 2)],
+                    cushion_height_left: cushion_height_left(model, equilibrium),
+                })
+            }
+            _ => None,
+        };
+        Self { solve, reached }
+    }
+}
+
+impl From<SolveError> for SettleError {
+    fn from(solve: SolveError) -> Self {
+        Self { solve, reached: None }
+    }
+}
+
+impl std::fmt::Display for SettleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.solve)?;
+        let Some(reached) = self.reached else { return Ok(()) };
+        write!(
+            f,
+            "; at {:.1} % of the weights the pelvis had sunk {:.1} mm",
+            100.0 * reached.load_fraction,
+            -1e3 * reached.pelvis_settlement
+        )?;
+        match reached.cushion_height_left {
+            Some(left) => write!(
+                f,
+                " and the cushion was compressed to {:.0} % of its thickness at its deepest",
+                100.0 * left
+            ),
+            None => Ok(()),
+        }
+    }
+}
+
+impl std::error::Error for SettleError {}
+
+/// Least current height of the cushion's top above its support (the
+/// bottom, held in place) as a fraction of the unloaded height there;
+/// `None` without a cushion.
+fn cushion_height_left(model: &Model, u: &[f64]) -> Option<f64> {
+    let mesh = &model.mesh;
+    let support = mesh.node_sets.get("cushion/z-")?;
+    let bottom = support.iter().map(|&n| mesh.nodes[n].z).fold(f64::INFINITY, f64::min);
+    let top = mesh.face_sets.get("cushion/z+")?;
+    top.iter()
+        .flat_map(|&face| mesh.face_nodes(face))
+        .map(|n| {
+            let height = mesh.nodes[n].z - bottom;
+            (height + u[3 * n + 2]) / height
+        })
+        .min_by(f64::total_cmp)
 }
 
 /// An equilibrium of a [`SeatedCase`] that can be moved on: the load factor

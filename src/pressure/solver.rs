@@ -184,6 +184,9 @@ pub enum SolveError {
     StepTooSmall {
         lambda: f64,
         last_failure: IncrementFailure,
+        /// The displacement at `lambda`, so that a caller can tell what the
+        /// body had reached.
+        equilibrium: Vec<f64>,
     },
     /// The external load could not be assembled.
     Load(AssemblyError),
@@ -217,7 +220,7 @@ impl fmt::Display for IncrementFailure {
 impl fmt::Display for SolveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::StepTooSmall { lambda, last_failure } => write!(
+            Self::StepTooSmall { lambda, last_failure, .. } => write!(
                 f,
                 "no convergence beyond {lambda} of the load path: the last increment failed: {last_failure}"
             ),
@@ -425,6 +428,7 @@ impl NewtonSolver {
                         return Err(SolveError::StepTooSmall {
                             lambda,
                             last_failure: failure,
+                            equilibrium: u,
                         });
                     }
                 }
@@ -434,6 +438,7 @@ impl NewtonSolver {
             return Err(SolveError::StepTooSmall {
                 lambda,
                 last_failure: IncrementFailure::ContactPairing,
+                equilibrium: u,
             });
         }
         let reaction = match evaluate(&mut work, &u, 1.0, false) {
@@ -442,6 +447,7 @@ impl NewtonSolver {
                 return Err(SolveError::StepTooSmall {
                     lambda,
                     last_failure: f,
+                    equilibrium: u,
                 })
             }
         };

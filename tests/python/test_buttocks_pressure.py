@@ -129,8 +129,9 @@ def test_looser_solver_tolerances_reach_the_solver_and_keep_the_pressures(fmu):
 def test_too_few_newton_iterations_end_initialization_with_the_reason(fmu):
     """solver.max_iterations = 5 is too few for the first contact increments
     on the rigid surface: the solver halves the increment down to its
-    smallest step and initialization ends in fmi2Error naming the failure,
-    within seconds."""
+    smallest step and initialization ends in fmi2Error naming the failure
+    and how far the occupant had sunk at its last equilibrium, within
+    seconds."""
     slave, vr, messages = logged_slave(fmu, "ButtocksPressure")
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
@@ -138,7 +139,8 @@ def test_too_few_newton_iterations_end_initialization_with_the_reason(fmu):
     slave.setReal([vr["input.acc_z_range"], vr["input.tilt_range"]], [0.0, 0.0])
     with pytest.raises(FMICallException):
         slave.exitInitializationMode()
-    assert any("does not settle" in m and "iteration limit" in m for m in messages), messages
+    assert any("does not settle" in m and "iteration limit" in m and "the pelvis had sunk" in m
+               for m in messages), messages
     slave.freeInstance()
 
 

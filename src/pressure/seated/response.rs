@@ -19,7 +19,7 @@
 //! (friction and contact history included), not of one loaded from zero.
 
 use super::sensors::SENSORS;
-use super::{SeatedCase, SeatedResult, Settled, GRAVITY};
+use super::{SeatedCase, SeatedResult, SettleError, Settled, GRAVITY};
 use crate::pressure::solver::SolveError;
 
 /// Outputs of the pressure model at one input.
@@ -136,9 +136,9 @@ pub struct ResponseRange {
 
 impl SeatResponse {
     /// Settles `case` and samples its response over `range`.
-    pub fn build(case: &SeatedCase, range: ResponseRange) -> Result<Self, SolveError> {
+    pub fn build(case: &SeatedCase, range: ResponseRange) -> Result<Self, SettleError> {
         let mut settled = case.settle()?;
-        Self::sample(&mut settled, range)
+        Ok(Self::sample(&mut settled, range)?)
     }
 
     /// Samples the response of `settled` (at rest) over `range`; `settled`

@@ -274,3 +274,41 @@ fn narrow_winged_cushion_carries_the_buttocks_on_its_wings() {
     eprintln!("wings carry {on_wings:.1} N of {load:.1} N");
     assert!(on_wings > 0.02 * load, "{on_wings}");
 }
+
+/// A settle that fails reports what the occupant had reached at its last
+/// equilibrium (the pelvis settlement, the cushion's deepest compression);
+/// one that fails at once reports the solver's failure alone. About 4 s.
+#[test]
+fn failed_settle_reports_how_far_the_occupant_sank() {
+    let cushion = Cushion {
+        size: [0.48, 0.55, 0.06],
+        wings: Wings::FLAT,
+        element_size: 0.03,
+        foam: Foam::SeatFoam,
+        stiffness_factor: 1.0,
+    };
+    let settled = case(Seat::Cushion(cushion), 0.035).settle().expect("settles");
+    let solve = SolveError::StepTooSmall {
+        lambda: 1.0,
+        last_failure: crate::pressure::solver::IncrementFailure::NotFinite,
+        equilibrium: settled.u.clone(),
+    };
+    let error = SettleError::new(&settled.model, solve);
+    let reached = error.reached.expect("the last equilibrium");
+    let sunk = -settled.result().pelvis_settlement;
+    assert_eq!(reached.pelvis_settlement, -sunk);
+    // The cushion gives under the occupant, by less than the pelvis sinks
+    // (the tissue under it is compressed too).
+    let left = reached.cushion_height_left.expect("a cushion");
+    assert!(left < 0.9 && (1.0 - left) * 0.06 < sunk, "{left} {sunk}");
+    let message = error.to_string();
+    assert!(message.contains("at 100.0 % of the weights the pelvis had sunk"), "{message}");
+    assert!(message.contains("% of its thickness at its deepest"), "{message}");
+
+    let mut at_once = case(Seat::Cushion(cushion), 0.035);
+    at_once.solver.max_iterations = 5;
+    at_once.solver.min_step = 0.1;
+    let error = at_once.settle().err().expect("five iterations do not bring the body into contact");
+    assert_eq!(error.reached, None);
+    assert_eq!(error.to_string(), error.solve.to_string());
+}

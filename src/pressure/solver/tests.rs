@@ -205,8 +205,13 @@ fn impossible_compression_is_an_error_not_a_panic() {
         SolveError::StepTooSmall {
             lambda,
             last_failure,
+            equilibrium,
         } => {
             assert!(*lambda < 1.0 / 1.5 + 1e-9, "lambda {lambda}");
+            // The last equilibrium holds the top where the path left it.
+            for &n in &model.mesh.node_sets["z+"] {
+                assert!((equilibrium[3 * n + 2] + lambda * 0.015).abs() < 1e-12);
+            }
             assert!(
                 matches!(
                     last_failure,
