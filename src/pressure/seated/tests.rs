@@ -277,7 +277,9 @@ fn narrow_winged_cushion_carries_the_buttocks_on_its_wings() {
 
 /// A settle that fails reports what the occupant had reached at its last
 /// equilibrium (the pelvis settlement, the cushion's deepest compression);
-/// one that fails at once reports the solver's failure alone. About 4 s.
+/// one that fails at once reports the solver's failure alone. The full
+/// load's equilibrium stands for the last one, as when the contact pairing
+/// still changes there. About 3 s.
 #[test]
 fn failed_settle_reports_how_far_the_occupant_sank() {
     let cushion = Cushion {
@@ -290,7 +292,7 @@ fn failed_settle_reports_how_far_the_occupant_sank() {
     let settled = case(Seat::Cushion(cushion), 0.035).settle().expect("settles");
     let solve = SolveError::StepTooSmall {
         lambda: 1.0,
-        last_failure: crate::pressure::solver::IncrementFailure::NotFinite,
+        last_failure: crate::pressure::solver::IncrementFailure::ContactPairing,
         equilibrium: settled.u.clone(),
     };
     let error = SettleError::new(&settled.model, solve);
