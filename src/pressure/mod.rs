@@ -42,7 +42,8 @@
 //!   friction's unsymmetric couplings, on the pattern of the increment's
 //!   contact pairs, preconditioning GMRES (LU as the fallback; symbolic
 //!   factorizations reused), element evaluations on the solver's threads,
-//!   residual line search, adaptive load stepping and a
+//!   residual line search, adaptive load stepping, a stabilized
+//!   (proximal-point) walk where the equilibrium path jumps, and a
 //!   [`solver::SolveError`] instead of panics.
 //!
 //! A solve: build a `Model`, create contact interfaces from its face sets,

@@ -31,11 +31,15 @@
 //!
 //! A failed increment (element inversion, non-finite values, singular
 //! tangent, divergence, too many iterations) is retried with `Δλ` cut back;
-//! easy increments grow `Δλ`. Below the minimum increment the solve stops
-//! with a [`SolveError`] naming the last failure; it never panics on a bad
-//! state.
+//! easy increments grow `Δλ`. Below the minimum increment the equilibrium
+//! path is taken to jump there (a limit point: the load has no equilibrium
+//! near the last one, as when skin slides down into a very soft cushion at
+//! low friction), and a stabilized walk crosses the jump
+//! ([`stabilized`]); only when that fails too does the solve stop, with a
+//! [`SolveError`] naming the last failure. It never panics on a bad state.
 
 mod linear;
+mod stabilized;
 #[cfg(test)]
 mod tests;
 
@@ -44,6 +48,7 @@ pub use linear::Factorization;
 use super::assembly::{AssemblyError, Constraints, Model, SparseMatrix, Tangent};
 use super::contact::ContactInterface;
 use linear::LinearSolver;
+use stabilized::Stabilization;
 use std::fmt;
 
 /// Residual relative to the force scale that counts as round-off.
@@ -68,6 +73,10 @@ const AUGMENTATION_TOLERANCE: f64 = 1e-4;
 /// 0.58 instead of 0.80 s, 52.7 s instead of 63.8 / 63.5 s (a reach of
 /// 10 mm: 55.6 s; of 2 mm: 75 s, GMRES taking 851 iterations instead of 358).
 const FACTOR_REACH: f64 = 0.005;
+
+/// A converged increment: the displacement, Newton iterations and
+/// augmentation passes.
+type Converged = (Vec<f64>, usize, usize);
 
 /// Solves of the full load on a new contact pairing, at most.
 const REPAIR_PASSES: usize = 4;
@@ -103,6 +112,12 @@ pub struct SolverOptions {
     pub line_search_halvings: usize,
     /// Augmented Lagrangian passes per increment.
     pub max_augmentations: usize,
+    /// Load increment of a stabilized walk past a jump of the equilibrium
+    /// path (see [`stabilized`]), the increment the load stepping goes on
+    /// with after it, and the walk's pseudo-steps at most (0: no walk, the
+    /// solve stops at the minimum increment).
+    pub stabilized_step: f64,
+    pub max_stabilized_steps: usize,
     /// Threads of the element evaluations and of the sparse `L D Lᵀ`
     /// factorization (1: no thread is started). The assembled force and
     /// tangent are the same to the bit for any number; the factorization
@@ -126,6 +141,8 @@ impl SolverOptions {
         displacement_tolerance: 1e-8,
         line_search_halvings: 6,
         max_augmentations: 20,
+        stabilized_step: 0.01,
+        max_stabilized_steps: 100,
         threads: 1,
     };
 }
@@ -242,6 +259,9 @@ pub struct StepReport {
     pub unsymmetric_solves: usize,
     /// Solves that fell back to LU.
     pub lu_solves: usize,
+    /// Pseudo-steps of the stabilized walk that reached this increment
+    /// (0: plain Newton).
+    pub stabilized_steps: usize,
 }
 
 /// Where a solve's time went (wall clock).
@@ -322,6 +342,8 @@ struct Work<'a, 'b> {
     /// The last Newton step was a full one that cut the residual tenfold:
     /// the next tangent is close to the last and may use its factor.
     converging: bool,
+    /// The proximal springs of a stabilized walk's pseudo-step.
+    stabilization: Option<Stabilization>,
 }
 
 impl NewtonSolver {
@@ -370,6 +392,7 @@ impl NewtonSolver {
             evaluation_cost: SolveCost::default(),
             threads: self.options.threads,
             converging: false,
+            stabilization: None,
         };
         self.linear.cost = SolveCost::default();
         self.linear.threads = self.options.threads;
@@ -396,42 +419,50 @@ impl NewtonSolver {
             };
             work.lu_solves = 0;
             work.unsymmetric_solves = 0;
-            let (x0, motion) = (&model.mesh.nodes, work.at(lambda).prescribed);
-            let contacts = work.contacts.iter();
-            let pairing = contacts.flat_map(|c| c.pairing(x0, &u, motion, FACTOR_REACH));
-            self.linear.factor_only(model.pattern(&pairing.collect::<Vec<_>>()));
-            match self.increment(&mut work, &u, target) {
-                Ok((u_new, iterations, augmentations)) => {
-                    u = u_new;
-                    lambda = target;
-                    let motion = work.at(lambda).prescribed;
-                    repaired = work
-                        .contacts
-                        .iter_mut()
-                        .fold(false, |any, c| c.commit(&model.mesh.nodes, &u, motion) | any);
-                    steps.push(StepReport {
-                        lambda,
-                        iterations,
-                        augmentations,
-                        unsymmetric_solves: work.unsymmetric_solves,
-                        lu_solves: work.lu_solves,
-                    });
-                    if iterations <= self.options.easy_iterations * (augmentations + 1) {
-                        step = (step * self.options.growth).min(self.options.max_step);
+            self.factor_pattern(&work, &u, lambda);
+            let (target, (u_new, iterations, augmentations), stabilized_steps) =
+                match self.increment(&mut work, &u, target) {
+                    Ok(done) => (target, done, 0),
+                    Err(failure) => {
+                        work.contacts.iter_mut().for_each(|c| c.revert());
+                        cutbacks += 1;
+                        step *= self.options.cutback;
+                        if step >= self.options.min_step {
+                            continue;
+                        }
+                        let target = (lambda + self.options.stabilized_step).min(1.0);
+                        match self.stabilized_walk(&mut work, &u, target) {
+                            Some((done, pseudo_steps)) => {
+                                step = self.options.stabilized_step;
+                                (target, done, pseudo_steps)
+                            }
+                            None => {
+                                return Err(SolveError::StepTooSmall {
+                                    lambda,
+                                    last_failure: failure,
+                                    equilibrium: u,
+                                })
+                            }
+                        }
                     }
-                }
-                Err(failure) => {
-                    work.contacts.iter_mut().for_each(|c| c.revert());
-                    cutbacks += 1;
-                    step *= self.options.cutback;
-                    if step < self.options.min_step {
-                        return Err(SolveError::StepTooSmall {
-                            lambda,
-                            last_failure: failure,
-                            equilibrium: u,
-                        });
-                    }
-                }
+                };
+            u = u_new;
+            lambda = target;
+            let motion = work.at(lambda).prescribed;
+            repaired = work
+                .contacts
+                .iter_mut()
+                .fold(false, |any, c| c.commit(&model.mesh.nodes, &u, motion) | any);
+            steps.push(StepReport {
+                lambda,
+                iterations,
+                augmentations,
+                unsymmetric_solves: work.unsymmetric_solves,
+                lu_solves: work.lu_solves,
+                stabilized_steps,
+            });
+            if iterations <= self.options.easy_iterations * (augmentations + 1) {
+                step = (step * self.options.growth).min(self.options.max_step);
             }
         }
         if repaired {
@@ -461,6 +492,15 @@ impl NewtonSolver {
         })
     }
 
+    /// Analyses the factor's pattern for the contact pairs within
+    /// `FACTOR_REACH` at `u`, path fraction `lambda`.
+    fn factor_pattern(&mut self, work: &Work<'_, '_>, u: &[f64], lambda: f64) {
+        let (x0, motion) = (&work.model.mesh.nodes, work.at(lambda).prescribed);
+        let contacts = work.contacts.iter();
+        let pairing = contacts.flat_map(|c| c.pairing(x0, u, motion, FACTOR_REACH));
+        self.linear.factor_only(work.model.pattern(&pairing.collect::<Vec<_>>()));
+    }
+
     /// Solves one increment from equilibrium `u0` to load factor `lambda`:
     /// the converged displacement, Newton iterations and augmentation passes.
     /// The gaps are checked once the residual is within
@@ -471,7 +511,7 @@ impl NewtonSolver {
         work: &mut Work<'_, '_>,
         u0: &[f64],
         lambda: f64,
-    ) -> Result<(Vec<f64>, usize, usize), IncrementFailure> {
+    ) -> Result<Converged, IncrementFailure> {
         let mut u = u0.to_vec();
         let mut iterations = 0;
         work.converging = false;
@@ -745,6 +785,9 @@ fn evaluate_untimed(
         &mut work.residual,
         tangent,
     );
+    if let Some(stabilization) = &work.stabilization {
+        stabilization.add(u, &mut work.residual, with_tangent.then_some(&mut *work.tangent));
+    }
     if work.residual.iter().all(|v| v.is_finite()) {
         Ok(internal.max(external))
     } else {

@@ -279,7 +279,8 @@ fn narrow_winged_cushion_carries_the_buttocks_on_its_wings() {
 /// equilibrium (the pelvis settlement, the cushion's deepest compression);
 /// one that fails at once reports the solver's failure alone. The full
 /// load's equilibrium stands for the last one, as when the contact pairing
-/// still changes there. About 3 s.
+/// still changes there. About 6 s (the second settle tries a stabilized
+/// walk before it fails).
 #[test]
 fn failed_settle_reports_how_far_the_occupant_sank() {
     let cushion = Cushion {

@@ -319,3 +319,62 @@ fn threads_give_the_same_solution() {
         .fold(0.0, f64::max);
     assert!(difference < 1e-12 * h, "{difference:e} m");
 }
+
+/// A clamped shallow arch (span 200 mm, rise 20 mm, 4 × 10 mm section,
+/// neo-Hookean `E = 1 MPa`) under a uniform downward load `load_pa` on its
+/// top; its crown node.
+fn shallow_arch(load_pa: f64) -> (Model, usize) {
+    let (span, rise, thickness, width) = (0.2, 0.02, 0.004, 0.01);
+    let size = [span, width, thickness];
+    let mut mesh = structured_box(Vector3::zeros(), size, [40, 1, 2], ElementKind::Tet4);
+    // The box bent onto the circle through the ends and the crown.
+    let radius = (span * span / 4.0 + rise * rise) / (2.0 * rise);
+    let half_angle = (span / 2.0 / radius).asin();
+    for p in &mut mesh.nodes {
+        let (phi, r) = ((p.x / span - 0.5) * 2.0 * half_angle, radius + p.z);
+        let z = r * phi.cos() - radius * half_angle.cos();
+        *p = Vector3::new(span / 2.0 + r * phi.sin(), p.y, z);
+    }
+    let crown = (0..mesh.nodes.len())
+        .max_by(|&a, &b| mesh.nodes[a].z.total_cmp(&mesh.nodes[b].z))
+        .unwrap();
+    let material = Box::new(NeoHookean::from_young_poisson(1.0e6, 0.3));
+    let mut model = Model::new(mesh, vec![Section { material, density: 0.0 }]);
+    for set in ["x-", "x+"] {
+        (0..3).for_each(|i| model.prescribe(set, i, 0.0));
+    }
+    model.prescribe("y-", 1, 0.0);
+    model.apply_traction("z+", Vector3::new(0.0, 0.0, -load_pa));
+    (model, crown)
+}
+
+/// Under load control the arch snaps through at about 102 Pa: no
+/// equilibrium lies near the last one, and the increments fall below the
+/// minimum. The stabilized walk crosses to the inverted arch, which
+/// carries the full 400 Pa, and ends at an equilibrium without its springs.
+#[test]
+fn a_stabilized_walk_carries_the_arch_through_its_snap() {
+    let (model, crown) = shallow_arch(400.0);
+    let without = SolverOptions { max_stabilized_steps: 0, ..Default::default() };
+    let stopped = NewtonSolver::new(without).solve(&model, &mut []);
+    let Err(SolveError::StepTooSmall { lambda, .. }) = stopped else {
+        panic!("the arch passed its snap-through without a walk");
+    };
+    assert!((0.2..0.3).contains(&lambda), "limit at {lambda} of 400 Pa");
+    let sol = NewtonSolver::new(SolverOptions::default()).solve(&model, &mut []).unwrap();
+    let walked: Vec<_> = sol.steps.iter().filter(|s| s.stabilized_steps > 0).collect();
+    assert_eq!(walked.len(), 1, "{:?}", sol.steps);
+    assert!(walked[0].lambda > lambda);
+    // Inverted: the crown, 20 mm above the chord, ends more than 20 mm below it.
+    assert!(sol.u[3 * crown + 2] < -0.04, "crown moved {} m", sol.u[3 * crown + 2]);
+    let constraints = Constraints::new(model.dof_count(), &fixed_dofs(&model));
+    let load = 400.0 * 0.2 * 0.01;
+    assert!(free_norm(&sol.reaction, &constraints) < 1e-8 * load);
+    eprintln!(
+        "limit at {:.1} Pa; walked {} pseudo-steps to {:.4}; crown {:.1} mm",
+        400.0 * lambda,
+        walked[0].stabilized_steps,
+        walked[0].lambda,
+        1e3 * sol.u[3 * crown + 2]
+    );
+}
