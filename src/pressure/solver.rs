@@ -113,10 +113,11 @@ pub struct SolverOptions {
     /// Augmented Lagrangian passes per increment.
     pub max_augmentations: usize,
     /// Load increment of a stabilized walk past a jump of the equilibrium
-    /// path (see [`stabilized`]), the increment the load stepping goes on
-    /// with after it, and the walk's pseudo-steps at most (0: no walk, the
-    /// solve stops at the minimum increment).
+    /// path (see [`stabilized`]), and the increment the load stepping goes
+    /// on with after it.
     pub stabilized_step: f64,
+    /// Pseudo-steps of a stabilized walk at most (0: no walk, the solve
+    /// stops at the minimum increment).
     pub max_stabilized_steps: usize,
     /// Threads of the element evaluations and of the sparse `L D Lᵀ`
     /// factorization (1: no thread is started). The assembled force and

@@ -107,10 +107,9 @@ impl Stabilization {
 }
 
 impl NewtonSolver {
-    /// Walks from the equilibrium `u0` to path fraction `target`; the
+    /// Walks from the equilibrium `u0` to path fraction `target`: the
     /// increment's result as [`Self::increment`] gives it, uncommitted, and
-    /// the pseudo-steps taken, or `None` if the walk did not get there
-    /// within the options' pseudo-steps.
+    /// the pseudo-steps taken; `None` where the walk ends short of it.
     pub(super) fn stabilized_walk(
         &mut self,
         work: &mut Work<'_, '_>,
@@ -125,7 +124,6 @@ impl NewtonSolver {
         let (mut fraction, mut rest, mut iterations) = (SPRING_FRACTION, REST * scale, 0);
         let (mut failures, mut attempts) = (0, 0);
         let mut u = u0.to_vec();
-        let mut reached = None;
         for pseudo_step in 1..=self.options.max_stabilized_steps {
             let c = fraction * stiffness;
             work.stabilization = Some(Stabilization::new(
@@ -162,8 +160,7 @@ impl NewtonSolver {
             self.factor_pattern(work, &u, target);
             match self.increment(work, &u, target) {
                 Ok((done, used, augmentations)) => {
-                    reached = Some(((done, iterations + used, augmentations), pseudo_step));
-                    break;
+                    return Some(((done, iterations + used, augmentations), pseudo_step))
                 }
                 Err(_) => {
                     work.contacts.iter_mut().for_each(|c| c.revert());
@@ -176,7 +173,7 @@ impl NewtonSolver {
             }
         }
         work.stabilization = None;
-        reached
+        None
     }
 }
 
