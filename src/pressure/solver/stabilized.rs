@@ -52,18 +52,17 @@ pub(super) struct Stabilization {
 }
 
 impl Stabilization {
-    /// Springs of stiffness `c` towards `anchor` on the free DOFs of `model`:
-    /// `c` on each node's and each rigid body's translations, `c r²` on a
-    /// body's rotations, `r` the RMS distance of its nodes from its centre
-    /// (the spring of one of its nodes, turned with it).
+    /// Unit springs towards `anchor` on the free DOFs of `model`: 1 on each
+    /// node's and each rigid body's translations, `r²` on a body's
+    /// rotations, `r` the RMS distance of its nodes from its centre (the
+    /// spring of one of its nodes, turned with it).
     fn new(
         model: &Model,
         constraints: &Constraints,
         tangent: &SparseMatrix,
-        c: f64,
         anchor: &[f64],
     ) -> Self {
-        let nodes = (0..3 * model.mesh.nodes.len()).map(|d| (d, c));
+        let nodes = (0..3 * model.mesh.nodes.len()).map(|d| (d, 1.0));
         let bodies = model.rigid.bodies.iter().enumerate().flat_map(|(b, body)| {
             let r2 = body
                 .nodes
@@ -71,7 +70,7 @@ impl Stabilization {
                 .map(|&a| (model.mesh.nodes[a] - body.centre).norm_squared())
                 .sum::<f64>()
                 / body.nodes.len().max(1) as f64;
-            (0..6).map(move |k| (model.rigid_dof(b, k), if k < 3 { c } else { c * r2 }))
+            (0..6).map(move |k| (model.rigid_dof(b, k), if k < 3 { 1.0 } else { r2 }))
         });
         let springs = nodes
             .chain(bodies)
@@ -93,6 +92,19 @@ impl Stabilization {
             self.springs
                 .iter()
                 .for_each(|&(_, p, c)| tangent.add_at(p, c));
+        }
+    }
+
+    /// The same springs `c` times as stiff, towards `anchor`.
+    fn scaled(&self, c: f64, anchor: &[f64]) -> Self {
+        let springs = self
+            .springs
+            .iter()
+            .map(|&(d, p, k)| (d, p, c * k))
+            .collect();
+        Self {
+            springs,
+            anchor: anchor.to_vec(),
         }
     }
 
@@ -124,15 +136,11 @@ impl NewtonSolver {
         let (mut fraction, mut rest, mut iterations) = (SPRING_FRACTION, REST * scale, 0);
         let (mut failures, mut attempts) = (0, 0);
         let mut u = u0.to_vec();
+        // The springs' places on the pattern and their shares, found once.
+        let unit = Stabilization::new(work.model, &work.constraints, &work.tangent, &u);
         for pseudo_step in 1..=self.options.max_stabilized_steps {
             let c = fraction * stiffness;
-            work.stabilization = Some(Stabilization::new(
-                work.model,
-                &work.constraints,
-                &work.tangent,
-                c,
-                &u,
-            ));
+            work.stabilization = Some(unit.scaled(c, &u));
             self.factor_pattern(work, &u, target);
             let Ok((next, used, _)) = self.increment(work, &u, target) else {
                 work.contacts.iter_mut().for_each(|c| c.revert());
