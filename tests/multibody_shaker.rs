@@ -8,7 +8,7 @@ use seatcomfort::analysis::validation::{checks, shake_multibody, SEATS};
 
 /// Targets of the issue list the model meets; the others are reported by the
 /// shaker command and in the model documentation.
-const MET: [&str; 10] = [
+const MET: [&str; 12] = [
     "seat-to-pelvis: one peak in 6.5-9 Hz",
     "seat-to-head: peak in 4-6 Hz",
     "pelvis-to-head: peaks near 5 and 10-11 Hz",
@@ -17,6 +17,8 @@ const MET: [&str; 10] = [
     "seat-to-pelvis: peak in 3-4 Hz",
     "seat-to-T1: peak in 3-4 Hz",
     "seat-to-head: peak in 3-4 Hz",
+    "seat-to-head above 6 Hz below its value at 2 Hz",
+    "pelvis-to-T1: peak near 5 Hz",
     "L3-L4 peak compression within 25 % of 852 N",
     "L3-L4 peak shear within a factor 2 of 147 N (posterior)",
 ];

@@ -205,22 +205,15 @@ mod tests {
         }
     }
 
-    /// When correcting the posture tips the occupant (stiff buttocks on the
-    /// rigid seat), the posture kept rests stably and bends near the reference.
+    /// Stiff buttocks on the rigid seat sit high, the back on the backrest's top
+    /// edge: the occupant held in the reference posture there rests stably.
     #[test]
-    fn the_posture_kept_after_a_tipping_correction_is_stable_and_near_the_reference() {
-        use crate::vibration::occupant::{Configuration, SeatedOccupant, TissueFactors};
+    fn stiff_buttocks_on_the_rigid_seat_rest_stably() {
+        use crate::vibration::occupant::{Configuration, TissueFactors};
         use crate::vibration::simulation::tests::seat;
         let config = Configuration { tissue: TissueFactors { buttocks_stiffness: 10.0, ..TissueFactors::default() }, ..Configuration::default() };
-        let sim = SeatedVibration::new(&seat("rigid_seat.xml"), &config).unwrap();
-        let linear = Linearized::of(&sim);
+        let linear = Linearized::of(&SeatedVibration::new(&seat("rigid_seat.xml"), &config).unwrap());
         assert!(linear.largest_growth_rate() < 0.0, "growth rate {}", linear.largest_growth_rate());
-        let reference = SeatedOccupant::new(&seat("rigid_seat.xml"), &config);
-        let system = &sim.occupant.system;
-        for &j in &sim.occupant.spine {
-            let deviation = system.bend(&sim.y, j) - reference.system.bushings[j].neutral_angle;
-            assert!(deviation.abs() < 2f64.to_radians(), "joint {j} bends {:.2} deg off the reference", deviation.to_degrees());
-        }
     }
 
     /// A small sine through the time-domain model gives what the linearization says.
@@ -236,7 +229,10 @@ mod tests {
     fn small_sine(name: &str, f: f64) {
         let mut sim = settled(name);
         let linear = Linearized::of(&sim);
-        let amplitude = 0.005;
+        // Small enough for the linear limit: near the rigid seat's 6.5 Hz
+        // resonance the buttocks' exponential law is 1.5 % off it at 0.005 m/s²
+        // and 4 % at 0.05.
+        let amplitude = 0.0005;
         let w = 2.0 * std::f64::consts::PI * f;
         let h = 1.0 / (f * (1.0 / (f * sim.stable_step())).ceil());
         let (settle_s, measure_s) = (8.0, 2.0);

@@ -120,33 +120,33 @@ struct Region {
 const LUMBAR: Region = Region {
     axial: 1.5e6,
     shear: 1.2e5,
-    bending: 84.9,
-    muscle: 514.0,
+    bending: 103.0,
+    muscle: 333.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.3,
+    rotational_damping: 1.204,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
 const THORACIC: Region = Region {
     axial: 2.1e6,
     shear: 1.2e5,
-    bending: 141.5,
-    muscle: 246.0,
+    bending: 171.6,
+    muscle: 402.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.3,
+    rotational_damping: 1.204,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
 const CERVICAL: Region = Region {
     axial: 0.6e6,
     shear: 5.0e4,
-    bending: 28.3,
-    muscle: 49.1,
+    bending: 34.3,
+    muscle: 24.9,
     axial_damping: 150.0,
     shear_damping: 80.0,
-    rotational_damping: 0.26,
+    rotational_damping: 0.241,
     back_depth: 0.05,
     mass_ahead: 0.0,
 };
@@ -254,9 +254,9 @@ fn tissues(f: &TissueFactors) -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 752.0 * f.buttocks_stiffness, 0.00286 * f.buttocks_depth_scale, 4850.0 * f.buttocks_damping),
+        tissue("buttocks", 1094.0 * f.buttocks_stiffness, 0.00416 * f.buttocks_depth_scale, 9820.0 * f.buttocks_damping),
         tissue("thigh", 400.0, 0.006, 10000.0),
-        tissue("back", 307.0 * f.back_stiffness, 0.008, 4000.0),
+        tissue("back", 195.0 * f.back_stiffness, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
     ]
@@ -274,12 +274,12 @@ const HIP: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
-const HAND_ON_LAP_N_PER_M: f64 = 9.46e3;
+const HAND_ON_LAP_N_PER_M: f64 = 2.84e4;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
 /// calibrated against the damping of the volunteers' seat-to-T1 response.
-const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 400.0;
+const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 46.4;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.

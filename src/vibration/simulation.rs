@@ -37,8 +37,15 @@ pub struct SeatedVibration {
 
 /// Settling time allowed before Newton's method takes over (s).
 const SETTLING_S: f64 = 3.0;
-/// Posture corrections: each shrinks the spine's deviation from the reference ~10×.
-const POSTURE_ITERATIONS: usize = 3;
+/// Posture corrections at most, and the deviation from the reference
+/// posture at every spinal joint that ends them (rad, 0.1°).
+const POSTURE_ITERATIONS: usize = 10;
+const POSTURE_TOLERANCE_RAD: f64 = 1.745e-3;
+/// The spine's bend per neutral-angle change assumed before one is measured:
+/// the first correction goes half way, which neither seat overshoots.
+const INITIAL_POSTURE_GAIN: f64 = 2.0;
+/// Measured gains are kept within these (a bend that hardly changed says little).
+const POSTURE_GAIN_RANGE: (f64, f64) = (0.5, 4.0);
 /// How much deeper than where it settled the pelvis may be in the cushion
 /// (m). No seat compresses that far beyond its static deflection under
 /// vibration: a pelvis that deep has crept along the cushion and past its
@@ -83,31 +90,46 @@ impl SeatedVibration {
     /// each spinal joint's neutral angle moves until the settled spine bends as
     /// the reference posture does, so its stiffness then carries the static load.
     ///
-    /// A correction can tip an occupant that rested: with ten times stiffer
-    /// buttocks on the rigid seat the pelvis sits high and the back leans on the
-    /// backrest's top edge, and the corrected spine finds no rest there. Then
-    /// the last posture that rested is kept (it bends within about a degree of
-    /// the reference at each joint).
+    /// Gravity on the bent trunk makes the spine bend more than its neutral
+    /// angles move (1.5 to 1.9 times on the rigid seat, where the back leans on
+    /// a low backrest; about once on the car seat), so full corrections
+    /// overshoot and alternate. Each correction is divided by that gain,
+    /// measured between the last two postures that rested (a secant step).
+    /// A settle that does not come to rest (the trunk creeping along the rigid
+    /// seat's backrest) still steers the next correction. Where the last
+    /// equilibrium stalls on a kink of the contact laws (a tenth of the
+    /// buttocks' depth scale and of the back's stiffness on the rigid seat),
+    /// the last posture that rested is kept.
     fn hold_posture(occupant: &mut SeatedOccupant, y: &mut [f64], memory: &mut ContactMemory) -> Result<f64, String> {
         let neutral_angles = |o: &SeatedOccupant| -> Vec<f64> { o.spine.iter().map(|&j| o.system.bushings[j].neutral_angle).collect() };
+        let bends = |o: &SeatedOccupant, y: &[f64]| -> Vec<f64> { o.spine.iter().map(|&j| o.system.bend(y, j)).collect() };
         let reference = neutral_angles(occupant);
+        let (mut gain, mut last_rested) = (INITIAL_POSTURE_GAIN, None::<(Vec<f64>, Vec<f64>)>);
         let mut rested = None;
-        for _ in 0..POSTURE_ITERATIONS {
+        for iteration in 1..=POSTURE_ITERATIONS {
             // Only the last equilibrium must converge; the ones before steer the posture.
             let residual = occupant.system.settle(y, memory, SETTLING_S)?;
+            let (bend, neutral) = (bends(occupant, y), neutral_angles(occupant));
+            let deviation: Vec<f64> = reference.iter().zip(&bend).map(|(r, b)| r - b).collect();
             if residual < STALLED_ACCEPTABLE_N {
-                rested = Some((residual, y.to_vec(), memory.clone(), neutral_angles(occupant)));
+                rested = Some((residual, y.to_vec(), memory.clone(), neutral.clone()));
+                if deviation.iter().all(|d| d.abs() < POSTURE_TOLERANCE_RAD) || iteration == POSTURE_ITERATIONS {
+                    break;
+                }
+                if let Some((last_bend, last_neutral)) = &last_rested {
+                    gain = secant_gain(last_bend, &bend, last_neutral, &neutral).unwrap_or(gain);
+                }
+                last_rested = Some((bend, neutral));
             }
-            let system = &mut occupant.system;
-            for (&j, bend_ref) in occupant.spine.iter().zip(&reference) {
-                system.bushings[j].neutral_angle += bend_ref - system.bend(y, j);
+            for (&j, d) in occupant.spine.iter().zip(&deviation) {
+                occupant.system.bushings[j].neutral_angle += d / gain;
             }
         }
-        let tipped = match occupant.system.settle_robustly(y, memory, SETTLING_S) {
+        let stalled = match occupant.system.settle_robustly(y, memory, SETTLING_S) {
             Ok(residual) => return Ok(residual),
             Err(e) => e,
         };
-        let (residual, rested_y, rested_memory, rested_angles) = rested.ok_or(tipped)?;
+        let (residual, rested_y, rested_memory, rested_angles) = rested.ok_or(stalled)?;
         y.copy_from_slice(&rested_y);
         *memory = rested_memory;
         for (&j, angle) in occupant.spine.iter().zip(rested_angles) {
@@ -279,6 +301,14 @@ impl SeatedVibration {
 }
 
 
+/// The spine's bend change per neutral-angle change between two rested
+/// postures (least squares over the joints), if the angles moved.
+fn secant_gain(bend_before: &[f64], bend: &[f64], neutral_before: &[f64], neutral: &[f64]) -> Option<f64> {
+    let moved: Vec<(f64, f64)> = bend.iter().zip(bend_before).zip(neutral.iter().zip(neutral_before)).map(|((b, b0), (n, n0))| (b - b0, n - n0)).collect();
+    let (along, squared) = moved.iter().fold((0.0, 0.0), |(a, s), (db, dn)| (a + db * dn, s + dn * dn));
+    (squared > 0.0).then(|| (along / squared).clamp(POSTURE_GAIN_RANGE.0, POSTURE_GAIN_RANGE.1))
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -293,11 +323,21 @@ pub(crate) mod tests {
         SeatedVibration::new(&seat(name), &Configuration::default()).unwrap()
     }
 
+    /// The largest difference at a spinal joint between the settled bend and the
+    /// reference posture's (rad).
+    fn largest_posture_deviation(sim: &SeatedVibration, name: &str, config: &Configuration) -> f64 {
+        let reference = SeatedOccupant::new(&seat(name), config);
+        let bend = |j: usize| sim.occupant.system.bend(&sim.y, j) - reference.system.bushings[j].neutral_angle;
+        sim.occupant.spine.iter().map(|&j| bend(j).abs()).fold(0.0, f64::max)
+    }
+
     #[test]
-    fn the_settled_occupant_stays_at_rest_and_the_floor_carries_the_weight() {
+    fn the_settled_occupant_stays_at_rest_in_the_reference_posture_and_the_floor_carries_the_weight() {
         for name in ["rigid_seat.xml", "standard_car_seat.xml"] {
             let mut sim = settled(name);
             assert!(sim.settling_residual_n < 1e-6, "{name}: residual {}", sim.settling_residual_n);
+            let deviation = largest_posture_deviation(&sim, name, &Configuration::default());
+            assert!(deviation < 0.15f64.to_radians(), "{name}: the spine bends {:.2} deg off the reference", deviation.to_degrees());
             let h = sim.stable_step().min(1e-3);
             for _ in 0..(1.0 / h) as usize {
                 sim.step(h, FloorInput::default(), FloorInput::default()).unwrap();
@@ -313,8 +353,12 @@ pub(crate) mod tests {
 
     /// Users set these parameters; each corner must settle (a failure here was a
     /// Newton stall on a kink of the contact laws).
+    ///
+    /// Every corner settles at rest and near the reference posture (the stiff
+    /// buttocks on the rigid seat end 1.2° off it, the trunk creeping on the
+    /// backrest between corrections).
     #[test]
-    fn occupants_and_seats_across_the_parameter_ranges_settle() {
+    fn occupants_and_seats_across_the_parameter_ranges_settle_near_the_reference_posture() {
         let d = Configuration::default();
         let corners = [
             Configuration { occupant_mass_kg: 50.0, ..d.clone() },
@@ -326,7 +370,7 @@ pub(crate) mod tests {
             Configuration { backrest_angle_change_rad: -0.1, suspension: Some((1.0e4, 5500.0)), ..d.clone() },
             // Ten times the spinal rotational damping needs a shorter settling step.
             Configuration { tissue: TissueFactors { spinal_rotational_damping: 10.0, ..TissueFactors::default() }, ..d.clone() },
-            // Stiff buttocks sit high on the rigid seat: correcting the posture tips the occupant.
+            // Stiff buttocks sit high on the rigid seat, the back on the backrest's top edge.
             Configuration { tissue: TissueFactors { buttocks_stiffness: 10.0, ..TissueFactors::default() }, ..d.clone() },
             // Newton stalls 0.4 N from rest on the rigid seat: the retries must settle off the kink.
             Configuration { tissue: TissueFactors { buttocks_depth_scale: 0.1, back_stiffness: 0.1, ..TissueFactors::default() }, ..d.clone() },
@@ -335,6 +379,8 @@ pub(crate) mod tests {
             for (i, config) in corners.iter().enumerate() {
                 let sim = SeatedVibration::new(&seat(name), config).unwrap_or_else(|e| panic!("{name} corner {i}: {e}"));
                 assert!(sim.settling_residual_n < 0.07, "{name} corner {i}: {}", sim.settling_residual_n);
+                let deviation = largest_posture_deviation(&sim, name, config);
+                assert!(deviation < 2f64.to_radians(), "{name} corner {i}: the spine bends {:.2} deg off the reference", deviation.to_degrees());
             }
         }
     }

@@ -18,10 +18,14 @@ use super::multibody::{ContactMemory, FloorInput, Hysteresis, Loads, System};
 use nalgebra::{DMatrix, Schur};
 use std::sync::Arc;
 
-/// The method is stable to `h ω = 2`; it is run at 1.8/ω for the fastest
-/// frequency of the settled occupant, 10 % below, a margin for contacts that
-/// stiffen as they compress further and for joints that turn.
-const STABLE_H_OMEGA: f64 = 1.8;
+/// The method is stable to `h ω = 2`; it is run at 1.44/ω for the fastest
+/// frequency of the settled occupant, 28 % below, a margin for contacts that
+/// stiffen as they compress further, that touch after settling or unload
+/// along their steeper unloading curves, and for joints that turn. An
+/// occupant sliding off the car seat into the gap before its backrest
+/// (`a_seat_that_no_longer_holds_the_occupant_is_reported`) went unstable
+/// in its last 25 ms at 0.9 of 1.8/ω and is stable at 0.8.
+const STABLE_H_OMEGA: f64 = 1.44;
 
 /// QR iterations allowed for the eigenvalues of the stiffness (a few per
 /// eigenvalue converge; the limit turns a pathological matrix into an error, not a hang).
