@@ -68,14 +68,15 @@ impl Candidate {
 pub fn evaluate(fmu: &Fmu, factors: [f64; FACTORS.len()]) -> Result<Candidate, String> {
     let parameters: Vec<(&str, f64)> = FACTORS.iter().zip(factors).map(|((name, _), f)| (*name, f)).collect();
     let jobs = parallel::default_jobs();
-    let mut shaken = parallel::map(SEATS.len(), jobs, |i| validation::shake_multibody(fmu, &SEATS[i], &parameters)).into_iter();
+    let shake = |i: usize| validation::shake_multibody(fmu, &SEATS[i], &parameters).map_err(|e| format!("{} seat sweep: {e}", SEATS[i].name));
+    let mut shaken = parallel::map(SEATS.len(), jobs, shake).into_iter();
     let (rigid, car) = (shaken.next().expect("rigid seat")?, shaken.next().expect("car seat")?);
     let checks = validation::checks(&rigid, &car);
     let [a, b, c] = rigid.frequency_scores(&SEATS[0]);
     let [d, e, f] = car.frequency_scores(&SEATS[1]);
     let a_w = |name: &str| -> Result<f64, String> {
         let variant = TABLE_6_2.iter().find(|v| v.name == name).ok_or_else(|| format!("no Table 6.2 variant {name}"))?;
-        Ok(validation::comfort_of_variant_with(fmu, variant, &parameters)?[0])
+        Ok(validation::comfort_of_variant_with(fmu, variant, &parameters).map_err(|e| format!("Table 6.2 {name}: {e}"))?[0])
     };
     let suspension = ["Reference", "Suspensionk10-"];
     let suspension_a_w = parallel::map(suspension.len(), jobs, |i| a_w(suspension[i])).into_iter().collect::<Result<Vec<_>, _>>()?;
