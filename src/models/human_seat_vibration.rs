@@ -229,7 +229,7 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
         "Gravitational acceleration (enters the static seat force)", "standard gravity, rounded to 9.81 m/s2"),
     parameter!(9, "solver.max_step", Fixed, "s", [1.0e-5, 0.01], 1.0e-3, max_step_s,
         "Largest internal integration step (the model may take smaller ones for accuracy)",
-        "analytical occupant: RK4 truncation for a 15 Hz input at 1 ms, (omega h)^4/120 = 7e-7; checked by `seatcomfort demo` and tests/python/test_fmpy.py; the multibody occupant steps at most 1.8/omega of its fastest mode (0.55 ms)"),
+        "analytical occupant: RK4 truncation for a 15 Hz input at 1 ms, (omega h)^4/120 = 7e-7; checked by `seatcomfort demo` and tests/python/test_fmpy.py; the multibody occupant steps at most 1.44/omega of its fastest mode (0.44 ms)"),
     Variable {
         name: "floor.acc_z",
         value_reference: VR_FLOOR_ACC_Z,
