@@ -278,7 +278,8 @@ const HAND_ON_LAP_N_PER_M: f64 = 2.84e4;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
-/// calibrated against the damping of the volunteers' seat-to-T1 response.
+/// calibrated with the soft-tissue and muscle constants against the Chapter
+/// 3-4 targets (`seatcomfort calibrate`, the model documentation's table).
 const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 46.4;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
