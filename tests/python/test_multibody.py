@@ -62,7 +62,7 @@ def test_an_occupant_falling_through_the_seat_ends_the_run_with_the_reason(vibra
 
 def shake(fmu, seat, signal):
     t = signal["time"]
-    names = ["pelvis.acc_z", "head.acc_z", "spine.L3L4.force_z"]
+    names = ["pelvis.acc_z", "T1.acc_z", "head.acc_z", "spine.L3L4.force_z", "spine.L3L4.force_x"]
     result = simulate_fmu(fmu, start_values={"occupant.model": MULTIBODY, "seat.type": SEATS[seat]}, input=signal,
                           output=names, stop_time=60.0, output_interval=0.005)
     floor = np.interp(result["time"], t, signal["floor.acc_z"])
@@ -76,15 +76,24 @@ def peak_hz(floor, response):
     return f[band][np.argmax(h[band])]
 
 
+def within_a_factor_two(value, target):
+    return target / 2.0 <= value <= 2.0 * target
+
+
 def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
+    """The Chapter 3-4 peak-frequency and L3-L4 load targets the model meets
+    (`seatcomfort shaker` prints all of them), with FMPy's own FRFs."""
     loads = thesis["spinal_loads_ch4"]["L3_L4_max"]
     rigid, floor = shake(vibration_fmu, "rigid", sweep)
     assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
+    assert 4.0 <= peak_hz(floor, rigid["head.acc_z"]) <= 6.0
     assert -rigid["spine.L3L4.force_z"].min() == pytest.approx(loads["rigid_seat"]["compression_N"], rel=0.25)
+    assert within_a_factor_two(rigid["spine.L3L4.force_x"].max(), loads["rigid_seat"]["shear_N"])
     car, floor = shake(vibration_fmu, "standard", sweep)
-    for name in ["pelvis.acc_z", "head.acc_z"]:
+    for name in ["pelvis.acc_z", "T1.acc_z", "head.acc_z"]:
         assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
     assert -car["spine.L3L4.force_z"].min() == pytest.approx(loads["standard_car_seat"]["compression_N"], rel=0.25)
+    assert within_a_factor_two(-car["spine.L3L4.force_x"].min(), loads["standard_car_seat"]["shear_N"])
 
 
 def test_live_comfort_on_a_rigid_seat_sees_the_floor_at_the_seat_surface(vibration_fmu):
