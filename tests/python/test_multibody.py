@@ -69,11 +69,17 @@ def shake(fmu, seat, signal):
     return result, floor
 
 
-def peak_hz(floor, response):
+def transmissibility(source, response):
+    """|H| from `source` to `response` over the thesis's linear domain, 2-11 Hz."""
     from signals import frf_magnitude
-    f, h = frf_magnitude(floor, response, 200.0)
+    f, h = frf_magnitude(source, response, 200.0)
     band = (f >= 2.0) & (f <= 11.0)
-    return f[band][np.argmax(h[band])]
+    return f[band], h[band]
+
+
+def peak_hz(source, response):
+    f, h = transmissibility(source, response)
+    return f[np.argmax(h)]
 
 
 def within_a_factor_two(value, target):
@@ -81,8 +87,8 @@ def within_a_factor_two(value, target):
 
 
 def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
-    """The Chapter 3-4 peak-frequency and L3-L4 load targets the model meets
-    (`seatcomfort shaker` prints all of them), with FMPy's own FRFs."""
+    """The Chapter 3-4 targets the model meets but the rigid pelvis-to-head
+    peaks (`seatcomfort shaker` prints all of them), with FMPy's own FRFs."""
     loads = thesis["spinal_loads_ch4"]["L3_L4_max"]
     rigid, floor = shake(vibration_fmu, "rigid", sweep)
     assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
@@ -92,6 +98,9 @@ def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
     car, floor = shake(vibration_fmu, "standard", sweep)
     for name in ["pelvis.acc_z", "T1.acc_z", "head.acc_z"]:
         assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
+    assert 4.0 <= peak_hz(car["pelvis.acc_z"], car["T1.acc_z"]) <= 6.0
+    f, head = transmissibility(floor, car["head.acc_z"])
+    assert head[f > 6.0].max() < np.interp(2.0, f, head)
     assert -car["spine.L3L4.force_z"].min() == pytest.approx(loads["standard_car_seat"]["compression_N"], rel=0.25)
     assert within_a_factor_two(-car["spine.L3L4.force_x"].min(), loads["standard_car_seat"]["shear_N"])
 
