@@ -40,7 +40,7 @@ const SETTLING_S: f64 = 3.0;
 /// Posture corrections at most, and the deviation from the reference
 /// posture at every spinal joint that ends them (rad, 0.1°).
 const POSTURE_ITERATIONS: usize = 10;
-const POSTURE_TOLERANCE_RAD: f64 = 1.745e-3;
+const POSTURE_TOLERANCE_RAD: f64 = 0.1f64.to_radians();
 /// The spine's bend per neutral-angle change assumed before one is measured:
 /// the first correction goes half way, which neither seat overshoots.
 const INITIAL_POSTURE_GAIN: f64 = 2.0;
@@ -102,24 +102,22 @@ impl SeatedVibration {
     /// the last posture that rested is kept.
     fn hold_posture(occupant: &mut SeatedOccupant, y: &mut [f64], memory: &mut ContactMemory) -> Result<f64, String> {
         let neutral_angles = |o: &SeatedOccupant| -> Vec<f64> { o.spine.iter().map(|&j| o.system.bushings[j].neutral_angle).collect() };
-        let bends = |o: &SeatedOccupant, y: &[f64]| -> Vec<f64> { o.spine.iter().map(|&j| o.system.bend(y, j)).collect() };
         let reference = neutral_angles(occupant);
-        let (mut gain, mut last_rested) = (INITIAL_POSTURE_GAIN, None::<(Vec<f64>, Vec<f64>)>);
-        let mut rested = None;
+        let (mut gain, mut rested) = (INITIAL_POSTURE_GAIN, None::<RestedPosture>);
         for iteration in 1..=POSTURE_ITERATIONS {
             // Only the last equilibrium must converge; the ones before steer the posture.
             let residual = occupant.system.settle(y, memory, SETTLING_S)?;
-            let (bend, neutral) = (bends(occupant, y), neutral_angles(occupant));
+            let bend: Vec<f64> = occupant.spine.iter().map(|&j| occupant.system.bend(y, j)).collect();
             let deviation: Vec<f64> = reference.iter().zip(&bend).map(|(r, b)| r - b).collect();
             if residual < STALLED_ACCEPTABLE_N {
-                rested = Some((residual, y.to_vec(), memory.clone(), neutral.clone()));
+                let now = RestedPosture { residual, y: y.to_vec(), memory: memory.clone(), bend, neutral: neutral_angles(occupant) };
+                if let Some(before) = &rested {
+                    gain = secant_gain(before, &now).unwrap_or(gain);
+                }
+                rested = Some(now);
                 if deviation.iter().all(|d| d.abs() < POSTURE_TOLERANCE_RAD) || iteration == POSTURE_ITERATIONS {
                     break;
                 }
-                if let Some((last_bend, last_neutral)) = &last_rested {
-                    gain = secant_gain(last_bend, &bend, last_neutral, &neutral).unwrap_or(gain);
-                }
-                last_rested = Some((bend, neutral));
             }
             for (&j, d) in occupant.spine.iter().zip(&deviation) {
                 occupant.system.bushings[j].neutral_angle += d / gain;
@@ -129,13 +127,13 @@ impl SeatedVibration {
             Ok(residual) => return Ok(residual),
             Err(e) => e,
         };
-        let (residual, rested_y, rested_memory, rested_angles) = rested.ok_or(stalled)?;
-        y.copy_from_slice(&rested_y);
-        *memory = rested_memory;
-        for (&j, angle) in occupant.spine.iter().zip(rested_angles) {
+        let kept = rested.ok_or(stalled)?;
+        y.copy_from_slice(&kept.y);
+        *memory = kept.memory;
+        for (&j, angle) in occupant.spine.iter().zip(kept.neutral) {
             occupant.system.bushings[j].neutral_angle = angle;
         }
-        Ok(residual)
+        Ok(kept.residual)
     }
 
     /// The largest step the integrator stays stable with (asked at every communication step).
@@ -301,11 +299,22 @@ impl SeatedVibration {
 }
 
 
+/// A settled posture that came to rest during the posture corrections.
+struct RestedPosture {
+    residual: f64,
+    y: Vec<f64>,
+    memory: ContactMemory,
+    /// Spinal joints' bends and neutral angles (rad).
+    bend: Vec<f64>,
+    neutral: Vec<f64>,
+}
+
 /// The spine's bend change per neutral-angle change between two rested
 /// postures (least squares over the joints), if the angles moved.
-fn secant_gain(bend_before: &[f64], bend: &[f64], neutral_before: &[f64], neutral: &[f64]) -> Option<f64> {
-    let moved: Vec<(f64, f64)> = bend.iter().zip(bend_before).zip(neutral.iter().zip(neutral_before)).map(|((b, b0), (n, n0))| (b - b0, n - n0)).collect();
-    let (along, squared) = moved.iter().fold((0.0, 0.0), |(a, s), (db, dn)| (a + db * dn, s + dn * dn));
+fn secant_gain(before: &RestedPosture, now: &RestedPosture) -> Option<f64> {
+    let bend_moved = now.bend.iter().zip(&before.bend).map(|(b, b0)| b - b0);
+    let neutral_moved = now.neutral.iter().zip(&before.neutral).map(|(n, n0)| n - n0);
+    let (along, squared) = bend_moved.zip(neutral_moved).fold((0.0, 0.0), |(a, s), (db, dn)| (a + db * dn, s + dn * dn));
     (squared > 0.0).then(|| (along / squared).clamp(POSTURE_GAIN_RANGE.0, POSTURE_GAIN_RANGE.1))
 }
 
