@@ -136,7 +136,7 @@
     <ScalarVariable name="occupant.stature" valueReference="11" description="Standing height of the multibody occupant (segment lengths scale with it)" causality="parameter" variability="fixed">
       <Real unit="m" min="1.4" max="2.1" start="1.74"/>
     </ScalarVariable>
-    <ScalarVariable name="occupant.muscle.stiffness_factor" valueReference="12" description="Factor on the muscle reflex stiffness of spine and neck joints" causality="parameter" variability="fixed">
+    <ScalarVariable name="occupant.muscle.stiffness_factor" valueReference="12" description="Factor on the muscle reflex stiffness of the spinal and neck joints and the long trunk muscles (these also scale with occupant mass times stature)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="seat.cushion.stiffness_factor" valueReference="13" description="Factor on the cushion's foam-and-frame forces (multibody occupant)" causality="parameter" variability="fixed">
@@ -194,6 +194,9 @@
       <Real unit="1" min="0.1" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="occupant.hands.lap_stiffness_factor" valueReference="31" description="Factor on the stiffness holding the hands on the thighs (multibody)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="occupant.muscle.trunk_factor" valueReference="32" description="Factor on the rotational stiffness of the long trunk muscles pelvis-T12/T6/T1 (multibody)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="floor.acc_x" valueReference="101" description="Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)" causality="input" variability="continuous">
@@ -491,7 +494,6 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
@@ -505,10 +507,10 @@
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
-      <Unknown index="56"/>
+      <Unknown index="56" dependencies=""/>
       <Unknown index="57"/>
       <Unknown index="58"/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="59"/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
@@ -585,6 +587,7 @@
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -594,7 +597,6 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -688,6 +690,7 @@
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
+      <Unknown index="136"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

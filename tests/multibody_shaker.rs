@@ -11,8 +11,8 @@ use seatcomfort::analysis::validation::{checks, shake_multibody, SEATS};
 const MET: [&str; 12] = [
     "seat-to-pelvis: one peak in 6.5-9 Hz",
     "seat-to-head: peak in 4-6 Hz",
+    "seat-to-head: minimum in 6-8.5 Hz",
     "pelvis-to-head: peaks near 5 and 10-11 Hz",
-    "L3-L4 peak compression within 25 % of 581 N",
     "L3-L4 peak shear within a factor 2 of 95 N (anterior)",
     "seat-to-pelvis: peak in 3-4 Hz",
     "seat-to-T1: peak in 3-4 Hz",

@@ -207,7 +207,7 @@ macro_rules! variable_table {
     };
 }
 
-const N_VARIABLES: usize = 17 + 22 + 19 + 2 * 7 + 3 * 21;
+const N_VARIABLES: usize = 17 + 23 + 19 + 2 * 7 + 3 * 21;
 
 static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!([
 
@@ -269,7 +269,8 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
     parameter!(11, "occupant.stature", Fixed, "m", [1.4, 2.1], 1.74, config.stature_m,
         "Standing height of the multibody occupant (segment lengths scale with it)", "thesis 4.2.1"),
     parameter!(12, "occupant.muscle.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.muscle_stiffness_factor,
-        "Factor on the muscle reflex stiffness of spine and neck joints", "thesis 4.2.3 (muscle reflex stiffness); values in the parameter table"),
+        "Factor on the muscle reflex stiffness of the spinal and neck joints and the long trunk muscles (these also scale with occupant mass times stature)",
+        "thesis 4.2.3 (muscle reflex stiffness); values in the parameter table"),
     parameter!(13, "seat.cushion.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.cushion_stiffness_factor,
         "Factor on the cushion's foam-and-frame forces (multibody occupant)", "thesis 6.2 (stiffness x0.5 and x2, Table 6.2)"),
     parameter!(14, "seat.backrest.stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.backrest_stiffness_factor,
@@ -309,6 +310,8 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
         "Factor on the trunk soft-tissue dampers pelvis-T12/T6/T1 (multibody)", "calibration (seatcomfort calibrate); values in the parameter table"),
     parameter!(31, "occupant.hands.lap_stiffness_factor", Fixed, "1", [0.1, 10.0], 1.0, config.tissue.hand_on_lap_stiffness,
         "Factor on the stiffness holding the hands on the thighs (multibody)", "calibration (seatcomfort calibrate); values in the parameter table"),
+    parameter!(32, "occupant.muscle.trunk_factor", Fixed, "1", [0.1, 10.0], 1.0, config.tissue.trunk_muscle,
+        "Factor on the rotational stiffness of the long trunk muscles pelvis-T12/T6/T1 (multibody)", "calibration (seatcomfort calibrate); values in the parameter table"),
 
     input!(101, "floor.acc_x", "m/s2", floor_acc_x, "Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)"),
     input!(102, "floor.pitch_acc", "rad/s2", floor_pitch_acc, "Pitch acceleration of the floor about the seat reference point, nose down positive (multibody occupant)"),

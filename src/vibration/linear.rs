@@ -229,9 +229,8 @@ mod tests {
     fn small_sine(name: &str, f: f64) {
         let mut sim = settled(name);
         let linear = Linearized::of(&sim);
-        // Small enough for the linear limit: near the rigid seat's 6.5 Hz
-        // resonance the buttocks' exponential law is 1.5 % off it at 0.005 m/s²
-        // and 4 % at 0.05.
+        // Small enough for the linear limit: at 0.05 m/s² the contact laws'
+        // nonlinearity puts the rigid seat's head 8 % off it at 7 Hz.
         let amplitude = 0.0005;
         let w = 2.0 * std::f64::consts::PI * f;
         let h = 1.0 / (f * (1.0 / (f * sim.stable_step())).ceil());

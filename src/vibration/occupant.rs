@@ -55,6 +55,8 @@ pub struct TissueFactors {
     pub spinal_rotational_damping: f64,
     /// Trunk soft-tissue dampers pelvis–T12/T6/T1.
     pub trunk_damping: f64,
+    /// Long trunk muscles pelvis–T12/T6/T1.
+    pub trunk_muscle: f64,
     /// Hands resting on the thighs.
     pub hand_on_lap_stiffness: f64,
 }
@@ -72,6 +74,7 @@ impl Default for TissueFactors {
             spinal_bending: 1.0,
             spinal_rotational_damping: 1.0,
             trunk_damping: 1.0,
+            trunk_muscle: 1.0,
             hand_on_lap_stiffness: 1.0,
         }
     }
@@ -92,6 +95,16 @@ impl Default for Configuration {
             gravity_m_per_s2: 9.81,
             tissue: TissueFactors::default(),
         }
+    }
+}
+
+impl Configuration {
+    /// Factor on every muscle reflex stiffness: the user's, times the occupant's
+    /// size. The muscles hold the posture against gravity's moment on the body
+    /// above them, which grows with mass times length, so that every size holds
+    /// its posture as the reference occupant does.
+    fn muscle_scale(&self) -> f64 {
+        self.muscle_stiffness_factor * (self.occupant_mass_kg / REFERENCE_MASS_KG) * (self.stature_m / REFERENCE_STATURE_M)
     }
 }
 
@@ -120,33 +133,33 @@ struct Region {
 const LUMBAR: Region = Region {
     axial: 1.5e6,
     shear: 1.2e5,
-    bending: 103.0,
-    muscle: 333.0,
+    bending: 136.9,
+    muscle: 600.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.204,
+    rotational_damping: 0.602,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
 const THORACIC: Region = Region {
     axial: 2.1e6,
     shear: 1.2e5,
-    bending: 171.6,
-    muscle: 402.0,
+    bending: 228.1,
+    muscle: 137.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 1.204,
+    rotational_damping: 0.602,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
 const CERVICAL: Region = Region {
     axial: 0.6e6,
     shear: 5.0e4,
-    bending: 34.3,
-    muscle: 24.9,
+    bending: 45.6,
+    muscle: 24.5,
     axial_damping: 150.0,
     shear_damping: 80.0,
-    rotational_damping: 0.241,
+    rotational_damping: 0.1205,
     back_depth: 0.05,
     mass_ahead: 0.0,
 };
@@ -240,7 +253,7 @@ fn spinal_joint(r: &Region, config: &Configuration, level: usize) -> ([f64; 3], 
         5..=16 => f.thoracic_muscle,
         _ => f.neck_muscle,
     };
-    let muscle = r.muscle * config.muscle_stiffness_factor * region_muscle;
+    let muscle = r.muscle * config.muscle_scale() * region_muscle;
     ([r.shear, r.axial, r.bending * f.spinal_bending + muscle], [r.shear_damping, r.axial_damping, r.rotational_damping * f.spinal_rotational_damping])
 }
 
@@ -254,9 +267,9 @@ fn tissues(f: &TissueFactors) -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 1094.0 * f.buttocks_stiffness, 0.00416 * f.buttocks_depth_scale, 9820.0 * f.buttocks_damping),
+        tissue("buttocks", 1751.0 * f.buttocks_stiffness, 0.00495 * f.buttocks_depth_scale, 2946.0 * f.buttocks_damping),
         tissue("thigh", 400.0, 0.006, 10000.0),
-        tissue("back", 195.0 * f.back_stiffness, 0.008, 4000.0),
+        tissue("back", 235.0 * f.back_stiffness, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
     ]
@@ -274,13 +287,19 @@ const HIP: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
-const HAND_ON_LAP_N_PER_M: f64 = 2.84e4;
+const HAND_ON_LAP_N_PER_M: f64 = 1.349e4;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
 /// calibrated with the soft-tissue and muscle constants against the Chapter
 /// 3-4 targets (`seatcomfort calibrate`, the model documentation's table).
-const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 46.4;
+const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 17.5;
+/// Rotational reflex stiffness of the long trunk muscles (erector spinae,
+/// abdominals) between pelvis and the lower, mid and upper thorax. They span
+/// many levels at once: the joints' own stiffnesses act in series, and on
+/// their own they hold the trunk, an inverted pendulum on the pelvis, only
+/// while it leans on the backrest. Calibrated as above.
+const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 6.0;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.
@@ -460,7 +479,8 @@ impl SeatedOccupant {
             let body = b.bodies.iter().position(|x| x.name == level).expect("spinal body");
             // Between the centres of mass, so that the dampers do not pitch the bodies.
             let damping = TRUNK_TISSUE_DAMPING_N_S_PER_M * config.tissue.trunk_damping;
-            let joint = b.join(&format!("trunk tissue pelvis-{level}"), Some(pelvis), body, b.bodies[pelvis].pose0.position, 0.0, ([0.0; 3], [0.0, damping, 0.0]));
+            let muscle = TRUNK_MUSCLE_N_M_PER_RAD * config.muscle_scale() * config.tissue.trunk_muscle;
+            let joint = b.join(&format!("trunk tissue pelvis-{level}"), Some(pelvis), body, b.bodies[pelvis].pose0.position, 0.0, ([0.0, 0.0, muscle], [0.0, damping, 0.0]));
             b.bushings[joint].child_point = Vec2::zeros();
         }
 

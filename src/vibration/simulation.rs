@@ -90,10 +90,10 @@ impl SeatedVibration {
     /// each spinal joint's neutral angle moves until the settled spine bends as
     /// the reference posture does, so its stiffness then carries the static load.
     ///
-    /// Gravity on the bent trunk makes the spine bend more than its neutral
-    /// angles move (1.5 to 1.9 times on the rigid seat, where the back leans on
-    /// a low backrest; about once on the car seat), so full corrections
-    /// overshoot and alternate. Each correction is divided by that gain,
+    /// The spine's bend does not follow its neutral angles one to one: gravity
+    /// on the bent trunk adds to it, the long trunk muscles, whose neutral
+    /// posture stays, hold it back (gains of 0.5 to 1.9), so full corrections
+    /// overshoot or creep. Each correction is divided by that gain,
     /// measured between the last two postures that rested (a secant step).
     /// A settle that does not come to rest (the trunk creeping along the rigid
     /// seat's backrest) still steers the next correction. Where the last
@@ -363,9 +363,8 @@ pub(crate) mod tests {
     /// Users set these parameters; each corner must settle (a failure here was a
     /// Newton stall on a kink of the contact laws).
     ///
-    /// Every corner settles at rest and near the reference posture (the stiff
-    /// buttocks on the rigid seat end 1.2° off it, the trunk creeping on the
-    /// backrest between corrections).
+    /// Every corner settles at rest and near the reference posture (within
+    /// 0.1° today, as the defaults).
     #[test]
     fn occupants_and_seats_across_the_parameter_ranges_settle_near_the_reference_posture() {
         let d = Configuration::default();
@@ -389,7 +388,7 @@ pub(crate) mod tests {
                 let sim = SeatedVibration::new(&seat(name), config).unwrap_or_else(|e| panic!("{name} corner {i}: {e}"));
                 assert!(sim.settling_residual_n < 0.07, "{name} corner {i}: {}", sim.settling_residual_n);
                 let deviation = largest_posture_deviation(&sim, name, config);
-                assert!(deviation < 2f64.to_radians(), "{name} corner {i}: the spine bends {:.2} deg off the reference", deviation.to_degrees());
+                assert!(deviation < 0.15f64.to_radians(), "{name} corner {i}: the spine bends {:.2} deg off the reference", deviation.to_degrees());
             }
         }
     }
