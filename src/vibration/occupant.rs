@@ -474,7 +474,8 @@ impl SeatedOccupant {
         }
 
         // The trunk's soft tissues (muscles, viscera) damp its motion over many
-        // levels at once; the discs' own damping acts level by level in series.
+        // levels at once, and its long muscles hold its pitch; the discs act
+        // level by level in series.
         for level in ["T12", "T6", "T1"] {
             let body = b.bodies.iter().position(|x| x.name == level).expect("spinal body");
             // Between the centres of mass, so that the dampers do not pitch the bodies.
