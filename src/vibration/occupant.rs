@@ -476,11 +476,11 @@ impl SeatedOccupant {
         // The trunk's soft tissues (muscles, viscera) damp its motion over many
         // levels at once, and its long muscles hold its pitch; the discs act
         // level by level in series.
+        let damping = TRUNK_TISSUE_DAMPING_N_S_PER_M * config.tissue.trunk_damping;
+        let muscle = TRUNK_MUSCLE_N_M_PER_RAD * config.muscle_scale() * config.tissue.trunk_muscle;
         for level in ["T12", "T6", "T1"] {
             let body = b.bodies.iter().position(|x| x.name == level).expect("spinal body");
             // Between the centres of mass, so that the dampers do not pitch the bodies.
-            let damping = TRUNK_TISSUE_DAMPING_N_S_PER_M * config.tissue.trunk_damping;
-            let muscle = TRUNK_MUSCLE_N_M_PER_RAD * config.muscle_scale() * config.tissue.trunk_muscle;
             let joint = b.join(&format!("trunk tissue pelvis-{level}"), Some(pelvis), body, b.bodies[pelvis].pose0.position, 0.0, ([0.0, 0.0, muscle], [0.0, damping, 0.0]));
             b.bushings[joint].child_point = Vec2::zeros();
         }
