@@ -22,7 +22,9 @@ const USAGE: &str = "usage: seatcomfort <command>
   report [--out DIR]          export, then the validation report (transmissibilities, targets, scores, spinal loads,
                               Table 6.2) as DIR/index.html (default: report/)
   demo                        export, then run the vibration FMU on both seats and compare with thesis 3.5
-  shaker [--out DIR]          export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/)
+  shaker [--out DIR] [--set NAME=VALUE ...]
+                              export, then the thesis 3.2 sweep through the multibody occupant on both seats: peaks, scores and\n                              L3-L4 loads next to the thesis's; CSV tables and an SVG of |H| in DIR (default: shaker/);
+                              --set changes FMU parameters on both seats, e.g. --set occupant.buttocks.damping_factor=2
   modes [--max-hz F]          the multibody occupant on both seats linearized about its settled state (small amplitude:
                               contacts stick, foam on its unloading curve): natural frequencies, damping ratios, the body
                               regions that move in each mode (default up to 20 Hz), and the small-amplitude transmissibility
@@ -41,10 +43,10 @@ const USAGE: &str = "usage: seatcomfort <command>
                               wall time (median) and peak memory of the soft-cushion seated solve at MM mm (default 20)
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
                               the 60 s reference sweep through the multibody occupant
-  calibrate [--samples N] [--seed S]
+  calibrate [--samples N] [--seed S] [--around F1,F2,...]
                               export, then a seeded random search of the multibody occupant's tissue, muscle and spinal
                               factors (occupant.*_factor) against the Chapter 3-4 targets and 7.3 scores; prints every set
-                              and the best (default 120 samples, seed 7)
+                              and the best (default 120 samples, seed 7); --around perturbs the given factors only
   pressure-response [--size MM]
                               the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
                               direct solves halfway between the samples, at MM mm (default 25)
@@ -180,7 +182,7 @@ fn demo() -> Result<(), String> {
 /// through the packaged FMU, next to the thesis's numbers: export, then drive
 /// the vibration FMU with the reference sweep on both seats; write the
 /// records, the seat-to-pelvis FRFs and a plot into `out`.
-fn shaker(out: &Path) -> Result<(), String> {
+fn shaker(out: &Path, parameters: &[(&str, f64)]) -> Result<(), String> {
     export(&repository().join("fmu"))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
@@ -191,7 +193,7 @@ fn shaker(out: &Path) -> Result<(), String> {
     plot.bands.push(Band { label: "linear domain".into(), from: LINEAR_DOMAIN_HZ.0, to: LINEAR_DOMAIN_HZ.1 });
     let mut results = Vec::new();
     for seat in &validation::SEATS {
-        let result = validation::shake_multibody(&fmu, seat, &[])?;
+        let result = validation::shake_multibody(&fmu, seat, parameters)?;
         let labels: Vec<&str> = validation::TRANSMISSIBILITIES.iter().map(|t| t.0).collect();
         write(&out.join(format!("record_multibody_{}.csv", seat.name)), &|w| csv::write_time_series(w, &result.record))?;
         write(&out.join(format!("frf_multibody_{}.csv", seat.name)), &|w| csv::write_frequency_responses(w, &labels, &result.responses))?;
@@ -407,7 +409,7 @@ fn bench_multibody(fmu: &Fmu) -> Result<(), String> {
     Ok(())
 }
 
-fn calibrate(samples: usize, seed: u64) -> Result<(), String> {
+fn calibrate(samples: usize, seed: u64, around: Option<[f64; calibration::FACTORS.len()]>) -> Result<(), String> {
     export(&repository().join("fmu"))?;
     let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
     let names: Vec<&str> = calibration::FACTORS.iter().map(|(n, _)| n.trim_start_matches("occupant.")).collect();
@@ -416,9 +418,9 @@ fn calibrate(samples: usize, seed: u64) -> Result<(), String> {
         let factors: Vec<String> = c.factors.iter().map(|f| format!("{f:.3}")).collect();
         let scores: Vec<String> = c.scores.iter().map(|s| format!("{s:.0}")).collect();
         let trend = if c.keeps_suspension_trend() { "kept" } else { "BROKEN" };
-        format!("met {:>2}/{} scores {} suspension a_w {:.2}/{:.2} ({trend}) factors {}", c.met, c.targets, scores.join("/"), c.suspension_a_w[0], c.suspension_a_w[1], factors.join(" "))
+        format!("met {:>2}/{} scores {} ({} beat MADYMO) suspension a_w {:.2}/{:.2} ({trend}) factors {}", c.met, c.targets, scores.join("/"), c.scores_beating_madymo(), c.suspension_a_w[0], c.suspension_a_w[1], factors.join(" "))
     };
-    let found = calibration::search(&fmu, samples, seed, |k, result| match result {
+    let found = calibration::search(&fmu, samples, seed, around, |k, result| match result {
         Ok(c) => println!("{k:>4} {}", line(c)),
         Err(e) => println!("{k:>4} failed: {e}"),
     });
@@ -451,6 +453,13 @@ fn spread(values: &[f64]) -> (f64, f64, f64) {
     let mut sorted = values.to_vec();
     sorted.sort_by(f64::total_cmp);
     (sorted[sorted.len() / 2], sorted[0], sorted[sorted.len() - 1])
+}
+
+/// One factor per calibrated parameter, comma separated, in the order `calibrate` prints them.
+fn factor_list(list: &str) -> Result<[f64; calibration::FACTORS.len()], String> {
+    let factors = list.split(',').map(|f| f.trim().parse::<f64>().map_err(|e| format!("{f}: {e}"))).collect::<Result<Vec<_>, _>>()?;
+    let n = factors.len();
+    factors.try_into().map_err(|_| format!("{n} factors given, {} needed", calibration::FACTORS.len()))
 }
 
 fn option<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
@@ -720,7 +729,7 @@ fn main() -> ExitCode {
             _ => Err(format!("--max-hz takes a positive frequency in Hz\n{USAGE}")),
         },
         Some("sweep") => sweep_table(&option(&args, "--out").map_or_else(|| repository().join("sweep.csv"), PathBuf::from)),
-        Some("shaker") => shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from)),
+        Some("shaker") => parameter_settings(&args).and_then(|parameters| shaker(&option(&args, "--out").map_or_else(|| repository().join("shaker"), PathBuf::from), &parameters)),
         Some("coupled") => millimetres(&args, 25.0).and_then(|size| {
             let seat = option(&args, "--seat").unwrap_or("rigid");
             coupled(size, seat, &option(&args, "--out").map_or_else(|| repository().join("coupled.csv"), PathBuf::from))
@@ -758,8 +767,9 @@ fn main() -> ExitCode {
             Ok(steps) => bench(steps),
             Err(e) => Err(format!("--steps: {e}")),
         },
-        Some("calibrate") => match (option(&args, "--samples").map_or(Ok(120), str::parse), option(&args, "--seed").map_or(Ok(7), str::parse)) {
-            (Ok(samples), Ok(seed)) => calibrate(samples, seed),
+        Some("calibrate") => match (option(&args, "--samples").map_or(Ok(120), str::parse), option(&args, "--seed").map_or(Ok(7), str::parse), option(&args, "--around").map(factor_list).transpose()) {
+            (Ok(samples), Ok(seed), Ok(around)) => calibrate(samples, seed, around),
+            (_, _, Err(e)) => Err(format!("--around: {e}\n{USAGE}")),
             _ => Err(format!("--samples and --seed take whole numbers\n{USAGE}")),
         },
         Some("calculix") => {

@@ -63,8 +63,10 @@ fn bad_values_are_refused_with_name_value_and_range_and_change_nothing() {
     instance.enter_initialization_mode().unwrap();
     let k = vr(&fmu, "occupant.buttocks.stiffness");
     let m = vr(&fmu, "occupant.pelvis.mass");
-    let cases: [(u32, f64, &[&str]); 5] = [
+    let factor = vr(&fmu, "occupant.trunk.damping_factor");
+    let cases: [(u32, f64, &[&str]); 6] = [
         (k, -5.0, &["occupant.buttocks.stiffness", "-5", "[1, 100000000]"]),
+        (factor, 30.0, &["occupant.trunk.damping_factor = 30 is outside its range [0.1, 10]"]),
         (m, 0.0, &["occupant.pelvis.mass", "= 0", "[1, 300]"]),
         (k, f64::NAN, &["occupant.buttocks.stiffness", "NaN", "not a finite number"]),
         (k, f64::INFINITY, &["occupant.buttocks.stiffness", "inf"]),

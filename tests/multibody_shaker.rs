@@ -110,7 +110,7 @@ fn calibration_starts_from_the_shipped_constants() {
     use seatcomfort::analysis::calibration;
     let fmu = common::vibration_fmu();
     let mut reported = 0;
-    let found = calibration::search(&fmu, 1, 7, |_, result| {
+    let found = calibration::search(&fmu, 1, 7, None, |_, result| {
         reported += 1;
         assert!(result.is_ok(), "{:?}", result.as_ref().err());
     });
@@ -119,4 +119,5 @@ fn calibration_starts_from_the_shipped_constants() {
     assert!(shipped.factors.iter().all(|f| *f == 1.0));
     assert_eq!((shipped.met, shipped.targets), (MET.len(), 15));
     assert!(shipped.keeps_suspension_trend(), "{:?}", shipped.suspension_a_w);
+    assert_eq!(shipped.scores_beating_madymo(), 6, "{:?}", shipped.scores);
 }

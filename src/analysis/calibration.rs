@@ -3,11 +3,12 @@
 //! seeded random search over factors on the soft-tissue, muscle and spinal
 //! constants, each set run through the packaged FMU on both seats and scored
 //! by the targets it meets ([`validation::checks`]) and its §7.3 frequency
-//! scores. A set must also keep the thesis's Table 6.2 finding that an
+//! scores, each of which should beat (or tie) the thesis's MADYMO model's. A set must also keep the thesis's Table 6.2 finding that an
 //! undamped soft suspension (k = 10⁴ N/m) lowers a_w below the rigidly
 //! mounted seat's: too little trunk damping lets that variant's 1.8 Hz
 //! resonance throw the occupant about. Half the samples explore the ranges
-//! (log-uniform), half perturb the two best sets found so far.
+//! (log-uniform), half perturb the two best sets found so far; a search
+//! around a given set only perturbs.
 //!
 //! The factors are the FMU's `occupant.*_factor` parameters, relative to the
 //! constants in the model's parameter table, so a search from the current
@@ -56,11 +57,19 @@ impl Candidate {
         self.suspension_a_w[1] < self.suspension_a_w[0]
     }
 
-    /// Targets met first; the mean score (below 1) breaks ties; a set that
-    /// breaks the suspension trend ranks below every one that keeps it.
+    /// How many of the six §7.3 scores beat or tie the MADYMO model's, at
+    /// the thesis's precision (whole per cent).
+    pub fn scores_beating_madymo(&self) -> usize {
+        let madymo = SEATS.iter().flat_map(|s| s.madymo_frequency_score);
+        self.scores.iter().zip(madymo).filter(|(ours, theirs)| ours.round() >= *theirs).count()
+    }
+
+    /// Targets met and MADYMO scores beaten count alike (the issue asks for
+    /// both); the mean score (below 1) breaks ties; a set that breaks the
+    /// suspension trend ranks below every one that keeps it.
     pub fn objective(&self) -> f64 {
-        let penalty = if self.keeps_suspension_trend() { 0.0 } else { self.targets as f64 + 1.0 };
-        self.met as f64 + self.scores.iter().sum::<f64>() / 600.0 - penalty
+        let penalty = if self.keeps_suspension_trend() { 0.0 } else { (self.targets + self.scores.len()) as f64 + 1.0 };
+        (self.met + self.scores_beating_madymo()) as f64 + self.scores.iter().sum::<f64>() / 600.0 - penalty
     }
 }
 
@@ -90,19 +99,23 @@ pub fn evaluate(fmu: &Fmu, factors: [f64; FACTORS.len()]) -> Result<Candidate, S
     })
 }
 
-/// `samples` sets from `seed`, the current constants (all factors 1) first;
-/// `report` sees each evaluated set (a set whose run fails is reported and
-/// skipped). Returns the sets, best first.
-pub fn search(fmu: &Fmu, samples: usize, seed: u64, mut report: impl FnMut(usize, &Result<Candidate, String>)) -> Vec<Candidate> {
+/// `samples` sets from `seed`, `around` first (`None`: the current
+/// constants, all factors 1, and the ranges explored too); `report` sees each
+/// evaluated set (a set whose run fails is reported and skipped). Returns the
+/// sets, best first.
+pub fn search(fmu: &Fmu, samples: usize, seed: u64, around: Option<[f64; FACTORS.len()]>, mut report: impl FnMut(usize, &Result<Candidate, String>)) -> Vec<Candidate> {
     let mut rng = Rng::new(seed);
     let mut found: Vec<Candidate> = Vec::new();
+    let start = around.unwrap_or([1.0; FACTORS.len()]);
+    let explored = if around.is_some() { 0 } else { samples / 2 };
     for k in 0..samples {
+        // Perturb the two best sets so far, or the start while none ran.
+        let base = found.get((k % 2).min(found.len().saturating_sub(1))).map_or(start, |c| c.factors);
         let factors = if k == 0 {
-            [1.0; FACTORS.len()]
-        } else if k < samples / 2 || found.is_empty() {
+            start
+        } else if k < explored || (found.is_empty() && around.is_none()) {
             FACTORS.map(|(_, (lo, hi))| (lo.ln() + 0.5 * (rng.uniform() + 1.0) * (hi / lo).ln()).exp())
         } else {
-            let base = found[(k % 2).min(found.len() - 1)].factors;
             std::array::from_fn(|i| {
                 let (lo, hi) = FACTORS[i].1;
                 (base[i] * (PERTURBATION * rng.uniform() * 3f64.sqrt()).exp()).clamp(lo, hi)

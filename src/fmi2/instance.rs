@@ -411,9 +411,11 @@ fn restore_value<M>(model: &mut M, var: &Variable<M>, v: f64) -> Result<(), Stri
 }
 
 fn check_real(name: &str, v: f64, min: Option<f64>, max: Option<f64>, unit: &str) -> Outcome {
+    // Dimensionless quantities (unit "1") read better without the unit.
+    let unit = if unit.is_empty() || unit == "1" { String::new() } else { format!(" {unit}") };
     let range = || {
         format!(
-            "[{}, {}] {unit}",
+            "[{}, {}]{unit}",
             min.map_or("-inf".into(), |m| m.to_string()),
             max.map_or("inf".into(), |m| m.to_string())
         )
@@ -422,7 +424,7 @@ fn check_real(name: &str, v: f64, min: Option<f64>, max: Option<f64>, unit: &str
         return error(format!("{name} = {v} is not a finite number (allowed: {})", range()));
     }
     if min.is_some_and(|m| v < m) || max.is_some_and(|m| v > m) {
-        return error(format!("{name} = {v} {unit} is outside its range {}", range()));
+        return error(format!("{name} = {v}{unit} is outside its range {}", range()));
     }
     Ok(())
 }
