@@ -199,6 +199,9 @@
     <ScalarVariable name="occupant.muscle.trunk_factor" valueReference="32" description="Factor on the rotational stiffness of the long trunk muscles pelvis-T12/T6/T1 (multibody)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="10" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="occupant.spine.shear_factor" valueReference="33" description="Factor on the shear stiffness of every spinal joint (multibody)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="10" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="floor.acc_x" valueReference="101" description="Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)" causality="input" variability="continuous">
       <Real unit="m/s2" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
@@ -494,7 +497,6 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
@@ -508,10 +510,10 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
-      <Unknown index="57"/>
+      <Unknown index="57" dependencies=""/>
       <Unknown index="58"/>
       <Unknown index="59"/>
-      <Unknown index="60" dependencies=""/>
+      <Unknown index="60"/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
@@ -588,6 +590,7 @@
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
       <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -597,7 +600,6 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
-      <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
@@ -691,6 +693,7 @@
       <Unknown index="134"/>
       <Unknown index="135"/>
       <Unknown index="136"/>
+      <Unknown index="137"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

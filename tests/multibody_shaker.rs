@@ -8,10 +8,11 @@ use seatcomfort::analysis::validation::{checks, shake_multibody, SEATS};
 
 /// Targets of the issue list the model meets; the others are reported by the
 /// shaker command and in the model documentation.
-const MET: [&str; 12] = [
+const MET: [&str; 13] = [
     "seat-to-pelvis: one peak in 6.5-9 Hz",
     "seat-to-head: peak in 4-6 Hz",
     "seat-to-head: minimum in 6-8.5 Hz",
+    "seat-to-head: rises again toward 11-13 Hz",
     "pelvis-to-head: peaks near 5 and 10-11 Hz",
     "L3-L4 peak shear within a factor 2 of 95 N (anterior)",
     "seat-to-pelvis: peak in 3-4 Hz",

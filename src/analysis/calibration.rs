@@ -20,7 +20,7 @@ use crate::importer::Fmu;
 use crate::random::Rng;
 
 /// The searched FMU parameters and their ranges.
-pub const FACTORS: [(&str, (f64, f64)); 12] = [
+pub const FACTORS: [(&str, (f64, f64)); 13] = [
     ("occupant.buttocks.stiffness_factor", (0.5, 2.0)),
     ("occupant.buttocks.depth_scale_factor", (0.6, 1.6)),
     ("occupant.buttocks.damping_factor", (0.3, 3.0)),
@@ -33,6 +33,7 @@ pub const FACTORS: [(&str, (f64, f64)); 12] = [
     ("occupant.trunk.damping_factor", (0.1, 2.0)),
     ("occupant.muscle.trunk_factor", (0.2, 3.0)),
     ("occupant.hands.lap_stiffness_factor", (0.1, 3.0)),
+    ("occupant.spine.shear_factor", (0.2, 2.0)),
 ];
 
 /// Spread (natural log) of a perturbation around a good set.

@@ -5,8 +5,8 @@
 //!
 //! It is the small-amplitude limit: the contacts stick and the foam moves on
 //! its unloading curve (`small_amplitude`). The thesis's 0.4 g sweep slides
-//! and runs through the foam's curves, so it can resonate far lower (on the
-//! car seat near 3.7 Hz, where this linearization finds 8 Hz).
+//! and runs through the foam's curves, so it can resonate lower (on the car
+//! seat at 3.5 Hz, where this linearization finds 4.35 Hz).
 
 use super::multibody::{FloorInput, Hysteresis};
 use super::occupant::body_region;

@@ -50,8 +50,9 @@ pub struct TissueFactors {
     pub lumbar_muscle: f64,
     pub thoracic_muscle: f64,
     pub neck_muscle: f64,
-    /// Passive flexion stiffness and rotational damping of every spinal joint.
+    /// Passive flexion stiffness, shear stiffness and rotational damping of every spinal joint.
     pub spinal_bending: f64,
+    pub spinal_shear: f64,
     pub spinal_rotational_damping: f64,
     /// Trunk soft-tissue dampers pelvis–T12/T6/T1.
     pub trunk_damping: f64,
@@ -72,6 +73,7 @@ impl Default for TissueFactors {
             thoracic_muscle: 1.0,
             neck_muscle: 1.0,
             spinal_bending: 1.0,
+            spinal_shear: 1.0,
             spinal_rotational_damping: 1.0,
             trunk_damping: 1.0,
             trunk_muscle: 1.0,
@@ -132,34 +134,34 @@ struct Region {
 
 const LUMBAR: Region = Region {
     axial: 1.5e6,
-    shear: 1.2e5,
-    bending: 136.9,
-    muscle: 600.0,
+    shear: 3.732e4,
+    bending: 177.7,
+    muscle: 634.8,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.602,
+    rotational_damping: 0.5225,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
 const THORACIC: Region = Region {
     axial: 2.1e6,
-    shear: 1.2e5,
-    bending: 228.1,
-    muscle: 137.0,
+    shear: 3.732e4,
+    bending: 296.1,
+    muscle: 142.6,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.602,
+    rotational_damping: 0.5225,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
 const CERVICAL: Region = Region {
     axial: 0.6e6,
-    shear: 5.0e4,
-    bending: 45.6,
-    muscle: 24.5,
+    shear: 1.555e4,
+    bending: 59.19,
+    muscle: 12.89,
     axial_damping: 150.0,
     shear_damping: 80.0,
-    rotational_damping: 0.1205,
+    rotational_damping: 0.1046,
     back_depth: 0.05,
     mass_ahead: 0.0,
 };
@@ -254,7 +256,7 @@ fn spinal_joint(r: &Region, config: &Configuration, level: usize) -> ([f64; 3], 
         _ => f.neck_muscle,
     };
     let muscle = r.muscle * config.muscle_scale() * region_muscle;
-    ([r.shear, r.axial, r.bending * f.spinal_bending + muscle], [r.shear_damping, r.axial_damping, r.rotational_damping * f.spinal_rotational_damping])
+    ([r.shear * f.spinal_shear, r.axial, r.bending * f.spinal_bending + muscle], [r.shear_damping, r.axial_damping, r.rotational_damping * f.spinal_rotational_damping])
 }
 
 /// Soft tissue between bone and seat, pressure against penetration per unit
@@ -267,9 +269,9 @@ fn tissues(f: &TissueFactors) -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 1751.0 * f.buttocks_stiffness, 0.00495 * f.buttocks_depth_scale, 2946.0 * f.buttocks_damping),
+        tissue("buttocks", 1557.0 * f.buttocks_stiffness, 0.004792 * f.buttocks_depth_scale, 1585.0 * f.buttocks_damping),
         tissue("thigh", 400.0, 0.006, 10000.0),
-        tissue("back", 235.0 * f.back_stiffness, 0.008, 4000.0),
+        tissue("back", 228.4 * f.back_stiffness, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
     ]
@@ -287,19 +289,19 @@ const HIP: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
-const HAND_ON_LAP_N_PER_M: f64 = 1.349e4;
+const HAND_ON_LAP_N_PER_M: f64 = 1.599e4;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
 /// calibrated with the soft-tissue and muscle constants against the Chapter
 /// 3-4 targets (`seatcomfort calibrate`, the model documentation's table).
-const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 17.5;
+const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 13.54;
 /// Rotational reflex stiffness of the long trunk muscles (erector spinae,
 /// abdominals) between pelvis and the lower, mid and upper thorax. They span
 /// many levels at once: the joints' own stiffnesses act in series, and on
 /// their own they hold the trunk, an inverted pendulum on the pelvis, only
 /// while it leans on the backrest. Calibrated as above.
-const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 6.0;
+const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 9.72;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.

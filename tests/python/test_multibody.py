@@ -86,9 +86,9 @@ def within_a_factor_two(value, target):
     return target / 2.0 <= value <= 2.0 * target
 
 
-def has_valley(f, h, band, depth):
-    """A local minimum of h in `band` at least `depth` below the curve on either
-    side (topographic prominence, as the harness finds extrema)."""
+def valleys(f, h, band, depth):
+    """Indices of the local minima of h in `band` at least `depth` below the
+    curve on either side (topographic prominence, as the harness finds extrema)."""
     def rim(k, indices):
         top = h[k]
         for i in indices:
@@ -96,9 +96,9 @@ def has_valley(f, h, band, depth):
                 break
             top = max(top, h[i])
         return top
-    return any(band[0] <= f[k] <= band[1] and h[k] < h[k - 1] and h[k] <= h[k + 1]
-               and min(rim(k, range(k - 1, -1, -1)), rim(k, range(k + 1, len(h)))) - h[k] >= depth
-               for k in range(1, len(h) - 1))
+    return [k for k in range(1, len(h) - 1)
+            if band[0] <= f[k] <= band[1] and h[k] < h[k - 1] and h[k] <= h[k + 1]
+            and min(rim(k, range(k - 1, -1, -1)), rim(k, range(k + 1, len(h)))) - h[k] >= depth]
 
 
 def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
@@ -109,7 +109,9 @@ def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
     assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
     assert 4.0 <= peak_hz(floor, rigid["head.acc_z"]) <= 6.0
     f, head = transmissibility(floor, rigid["head.acc_z"])
-    assert has_valley(f, head, (6.0, 8.5), 0.1 * head.max())
+    minima = valleys(f, head, (6.0, 8.5), 0.1 * head.max())
+    assert minima
+    assert head[np.argmin(np.abs(f - 11.0))] > head[minima[0]], "no rise toward 11-13 Hz"
     assert within_a_factor_two(rigid["spine.L3L4.force_x"].max(), loads["rigid_seat"]["shear_N"])
     car, floor = shake(vibration_fmu, "standard", sweep)
     for name in ["pelvis.acc_z", "T1.acc_z", "head.acc_z"]:
