@@ -3,10 +3,11 @@
 //! seeded random search over factors on the soft-tissue, muscle and spinal
 //! constants, each set run through the packaged FMU on both seats and scored
 //! by the targets it meets ([`validation::checks`]) and its §7.3 frequency
-//! scores, each of which should beat (or tie) the thesis's MADYMO model's. A set must also keep the thesis's Table 6.2 finding that an
-//! undamped soft suspension (k = 10⁴ N/m) lowers a_w below the rigidly
-//! mounted seat's: too little trunk damping lets that variant's 1.8 Hz
-//! resonance throw the occupant about. Half the samples explore the ranges
+//! scores, each of which should beat (or tie) the thesis's MADYMO model's.
+//! A set must also keep the thesis's Table 6.2 finding that an undamped soft
+//! suspension (k = 10⁴ N/m) lowers a_w below the rigidly mounted seat's:
+//! too little trunk damping lets that variant's 1.6 Hz resonance throw the
+//! occupant about. Half the samples explore the ranges
 //! (log-uniform), half perturb the two best sets found so far; a search
 //! around a given set only perturbs.
 //!
