@@ -104,8 +104,9 @@ fn table_6_2_numbers_are_the_thesis_targets() {
 }
 
 /// The calibration's first sample is the model as shipped: it meets the
-/// targets held above and keeps Table 6.2's soft-suspension trend, which
-/// the search requires of every set.
+/// targets held above, beats or ties the thesis model's six 7.3 scores and
+/// keeps Table 6.2's soft-suspension trend, which the search requires of
+/// every set.
 #[test]
 fn calibration_starts_from_the_shipped_constants() {
     use seatcomfort::analysis::calibration;

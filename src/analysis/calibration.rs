@@ -7,9 +7,9 @@
 //! A set must also keep the thesis's Table 6.2 finding that an undamped soft
 //! suspension (k = 10⁴ N/m) lowers a_w below the rigidly mounted seat's:
 //! too little trunk damping lets that variant's 1.6 Hz resonance throw the
-//! occupant about. Half the samples explore the ranges
-//! (log-uniform), half perturb the two best sets found so far; a search
-//! around a given set only perturbs.
+//! occupant about. Half the samples explore the ranges (log-uniform), half
+//! perturb the two best sets found so far; a search around a given set only
+//! perturbs.
 //!
 //! The factors are the FMU's `occupant.*_factor` parameters, relative to the
 //! constants in the model's parameter table, so a search from the current
@@ -111,13 +111,13 @@ pub fn search(fmu: &Fmu, samples: usize, seed: u64, around: Option<[f64; FACTORS
     let start = around.unwrap_or([1.0; FACTORS.len()]);
     let explored = if around.is_some() { 0 } else { samples / 2 };
     for k in 0..samples {
-        // Perturb the two best sets so far, or the start while none ran.
-        let base = found.get((k % 2).min(found.len().saturating_sub(1))).map_or(start, |c| c.factors);
         let factors = if k == 0 {
             start
         } else if k < explored || (found.is_empty() && around.is_none()) {
             FACTORS.map(|(_, (lo, hi))| (lo.ln() + 0.5 * (rng.uniform() + 1.0) * (hi / lo).ln()).exp())
         } else {
+            // The two best sets so far, or the start while none ran.
+            let base = found.get((k % 2).min(found.len().saturating_sub(1))).map_or(start, |c| c.factors);
             std::array::from_fn(|i| {
                 let (lo, hi) = FACTORS[i].1;
                 (base[i] * (PERTURBATION * rng.uniform() * 3f64.sqrt()).exp()).clamp(lo, hi)

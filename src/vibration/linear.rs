@@ -230,7 +230,7 @@ mod tests {
         let mut sim = settled(name);
         let linear = Linearized::of(&sim);
         // Small enough for the linear limit: at 0.05 m/s² the contact laws'
-        // nonlinearity puts the rigid seat's head 8 % off it at 7 Hz.
+        // nonlinearity puts the rigid seat's head 6 % off it at 7 Hz.
         let amplitude = 0.0005;
         let w = 2.0 * std::f64::consts::PI * f;
         let h = 1.0 / (f * (1.0 / (f * sim.stable_step())).ceil());

@@ -113,8 +113,10 @@ impl Configuration {
 /// Spinal regions with their joint properties (per intervertebral level).
 #[derive(Clone, Copy)]
 struct Region {
-    /// Axial (compression) and shear stiffness, N/m; Kitazaki & Griffin (1997),
-    /// Berkson et al. (1979), Moroney et al. (1988).
+    /// Axial (compression) and shear stiffness, N/m: axial from Kitazaki &
+    /// Griffin (1997); shear calibrated to 0.311 of the excised segments' of
+    /// Berkson et al. (1979) and Moroney et al. (1988), as each body carries its
+    /// whole slice of trunk, soft tissue too, rigidly on its vertebra.
     axial: f64,
     shear: f64,
     /// Passive flexion stiffness of disc and ligaments (N·m/rad; Panjabi et al. 1976,
