@@ -48,10 +48,11 @@ const INITIAL_POSTURE_GAIN: f64 = 2.0;
 const POSTURE_GAIN_RANGE: (f64, f64) = (0.5, 4.0);
 /// How much deeper than where it settled the pelvis may be in the cushion
 /// (m). No seat compresses that far beyond its static deflection under
-/// vibration: a pelvis that deep has crept along the cushion and past its
-/// edge, where no contact holds it (contacts act along the surfaces only).
-/// The model has no posture control, and an occupant without back support
-/// can creep that way under vibration.
+/// vibration: a pelvis that deep has left the cushion's contact, either
+/// creeping along it past its edge (an occupant without back support can)
+/// or thrown off it and coming down pitched (an undamped soft suspension at
+/// its resonance can throw it). Contacts act along the surfaces only and
+/// the model has no posture control to catch it.
 const SINKING_LIMIT_M: f64 = 0.1;
 /// Share of the occupant's weight the cushion carries at least once settled.
 const CUSHION_SHARE: f64 = 0.25;
@@ -156,12 +157,18 @@ impl SeatedVibration {
         let (along, depth) = Self::pelvis_on_cushion(&self.occupant, &self.y);
         let (settled_along, settled_depth) = self.settled_pelvis_on_cushion;
         if depth - settled_depth > SINKING_LIMIT_M {
+            let pelvis = self.occupant.pelvis;
+            let pitch = system.pose(&self.y, pelvis).angle - system.pose(&self.settled, pelvis).angle;
             return Err(format!(
                 "the occupant fell through the seat: the pelvis is {:.0} mm deeper in the cushion than where it settled (limit {:.0} mm), \
-                 {:.0} mm along it, past the cushion's edge where no contact holds it (the model has no posture control to stop it creeping there)",
+                 {:.0} mm {} along it and pitched {:.0} deg {}; contacts act along the seat's surfaces only and the model has no \
+                 posture control, so an occupant thrown off the cushion, tipping over or creeping past its edge is not caught",
                 1e3 * (depth - settled_depth),
                 1e3 * SINKING_LIMIT_M,
-                1e3 * (along - settled_along)
+                1e3 * (along - settled_along).abs(),
+                if along > settled_along { "further forward" } else { "further back" },
+                pitch.to_degrees().abs(),
+                if pitch > 0.0 { "forward" } else { "backward" }
             ));
         }
         self.input = at(h);
@@ -419,7 +426,7 @@ pub(crate) mod tests {
             t += h;
             assert!(t < 15.0, "the occupant still sits after {t} s");
         };
-        assert!(t > 3.0 && error.contains("fell through the seat"), "{t} s: {error}");
+        assert!(t > 3.0 && error.contains("fell through the seat") && error.contains("pitched"), "{t} s: {error}");
     }
 
     #[test]
