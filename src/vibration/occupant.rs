@@ -114,7 +114,7 @@ impl Configuration {
 #[derive(Clone, Copy)]
 struct Region {
     /// Axial (compression) and shear stiffness, N/m: axial from Kitazaki &
-    /// Griffin (1997); shear calibrated to 0.311 of the excised segments' of
+    /// Griffin (1997); shear calibrated to 0.510 of the excised segments' of
     /// Berkson et al. (1979) and Moroney et al. (1988), as each body carries its
     /// whole slice of trunk, soft tissue too, rigidly on its vertebra.
     axial: f64,
@@ -136,34 +136,34 @@ struct Region {
 
 const LUMBAR: Region = Region {
     axial: 1.5e6,
-    shear: 3.732e4,
-    bending: 177.7,
-    muscle: 634.8,
+    shear: 6.119e4,
+    bending: 204.1,
+    muscle: 562.3,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.5225,
+    rotational_damping: 0.6577,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
 const THORACIC: Region = Region {
     axial: 2.1e6,
-    shear: 3.732e4,
-    bending: 296.1,
-    muscle: 142.6,
+    shear: 6.119e4,
+    bending: 340.1,
+    muscle: 123.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.5225,
+    rotational_damping: 0.6577,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
 const CERVICAL: Region = Region {
     axial: 0.6e6,
-    shear: 1.555e4,
-    bending: 59.19,
-    muscle: 12.89,
+    shear: 2.550e4,
+    bending: 67.98,
+    muscle: 11.80,
     axial_damping: 150.0,
     shear_damping: 80.0,
-    rotational_damping: 0.1046,
+    rotational_damping: 0.1081,
     back_depth: 0.05,
     mass_ahead: 0.0,
 };
@@ -207,6 +207,17 @@ const SPINE: [Level; 20] = [
     level("C4-C3", "C4C5", 0.030, 0.35, 8.0, CERVICAL),
     level("C2-C1", "C2C3", 0.035, 0.35, 0.0, CERVICAL),
 ];
+
+/// The share of the seat posture's upper thoracic flexion that spinal body
+/// `level` (an index into `SPINE`) takes on: from a sixth at T6 to all of it at T1.
+fn upper_thoracic_flexion(level: usize, full_deg: f64) -> f64 {
+    const T6: usize = 11;
+    const T1: usize = 16;
+    match level {
+        T6..=T1 => full_deg * (level + 1 - T6) as f64 / (T1 + 1 - T6) as f64,
+        _ => 0.0,
+    }
+}
 
 const fn level(body: &'static str, joint_below: &'static str, height_m: f64, mass_kg: f64, tilt_deg: f64, region: Region) -> Level {
     Level { body, joint_below, height_m, mass_kg, tilt_deg, region }
@@ -271,9 +282,9 @@ fn tissues(f: &TissueFactors) -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 1557.0 * f.buttocks_stiffness, 0.004792 * f.buttocks_depth_scale, 1585.0 * f.buttocks_damping),
+        tissue("buttocks", 1691.0 * f.buttocks_stiffness, 0.004488 * f.buttocks_depth_scale, 1433.0 * f.buttocks_damping),
         tissue("thigh", 400.0, 0.006, 10000.0),
-        tissue("back", 228.4 * f.back_stiffness, 0.008, 4000.0),
+        tissue("back", 219.1 * f.back_stiffness, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
     ]
@@ -291,19 +302,19 @@ const HIP: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
-const HAND_ON_LAP_N_PER_M: f64 = 1.599e4;
+const HAND_ON_LAP_N_PER_M: f64 = 7.480e3;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
 /// calibrated with the soft-tissue and muscle constants against the Chapter
 /// 3-4 targets (`seatcomfort calibrate`, the model documentation's table).
-const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 13.54;
+const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 29.83;
 /// Rotational reflex stiffness of the long trunk muscles (erector spinae,
 /// abdominals) between pelvis and the lower, mid and upper thorax. They span
 /// many levels at once: the joints' own stiffnesses act in series, and on
 /// their own they hold the trunk, an inverted pendulum on the pelvis, only
 /// while it leans on the backrest. Calibrated as above.
-const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 9.72;
+const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 12.7;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.
@@ -430,7 +441,7 @@ impl SeatedOccupant {
         let mut t1 = 0;
         for (i, lv) in SPINE.iter().enumerate() {
             let lean = if i < 17 { recline } else { recline * (19 - i) as f64 / 3.0 };
-            let tilt = lv.tilt_deg - lean;
+            let tilt = lv.tilt_deg + upper_thoracic_flexion(i, seat.posture.upper_thoracic_flexion_deg) - lean;
             let axis = up(tilt);
             let height = lv.height_m * l;
             let above = below + height * axis;

@@ -22,6 +22,22 @@ pub struct SeatData {
     pub cushion: Part,
     #[serde(rename = "Backrest")]
     pub backrest: Part,
+    /// The occupant's posture on this seat, where it differs from the reference seated spine.
+    #[serde(rename = "Posture", default)]
+    pub posture: Posture,
+}
+
+/// How the occupant sits on a seat (thesis §4.2.3: the model's initial posture
+/// was taken from photographs of the experiments on each seat).
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+pub struct Posture {
+    /// Extra forward flexion of the upper thoracic spine, growing evenly from
+    /// T6 to its full value at T1 (deg): on an upright backrest the upper back
+    /// curves forward off it.
+    #[serde(rename = "@upper_thoracic_flexion_deg", default)]
+    pub upper_thoracic_flexion_deg: f64,
+    #[serde(rename = "@source", default)]
+    pub source: String,
 }
 
 fn plate_area() -> f64 {
@@ -108,6 +124,10 @@ impl SeatData {
     }
 
     fn validate(&self) -> Result<(), String> {
+        let flexion = self.posture.upper_thoracic_flexion_deg;
+        if !(-30.0..=45.0).contains(&flexion) {
+            return Err(format!("Posture: upper_thoracic_flexion_deg {flexion} lies outside -30 to 45"));
+        }
         for (part, name) in [(&self.cushion, "Cushion"), (&self.backrest, "Backrest")] {
             if !(part.length_m > 0.0) {
                 return Err(format!("{name}: length_m must be positive"));
@@ -177,6 +197,8 @@ mod tests {
         let rigid = resource("rigid_seat.xml");
         assert!(rigid.rigid && rigid.cushion.zones.is_empty());
         assert_eq!((rigid.cushion.angle_deg, rigid.backrest.angle_deg), (9.8, 7.3));
+        // Upright backrest: the upper back curves forward off it; reclined: it leans back onto it.
+        assert!(rigid.posture.upper_thoracic_flexion_deg > 0.0 && car.posture.upper_thoracic_flexion_deg < 0.0);
     }
 
     #[test]
@@ -196,5 +218,9 @@ mod tests {
         let err = SeatData::parse(xml).unwrap_err();
         assert!(err.contains("Cushion zone mid") && err.contains("increase"), "{err}");
         assert!(SeatData::parse("<Seat/>").is_err());
+        let bent = r#"<Seat name="x" source="y" rigid="true"><Cushion angle_deg="10" length_m="0.5"/><Backrest angle_deg="7" length_m="0.6"/>
+            <Posture upper_thoracic_flexion_deg="60"/></Seat>"#;
+        let err = SeatData::parse(bent).unwrap_err();
+        assert!(err.contains("upper_thoracic_flexion_deg 60"), "{err}");
     }
 }

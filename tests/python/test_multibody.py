@@ -49,7 +49,7 @@ def sweep():
 
 def test_an_occupant_falling_through_the_seat_ends_the_run_with_the_reason(vibration_fmu, sweep):
     """The car seat with its backrest 0.35 rad more upright leaves the occupant without back
-    support; the reference sweep walks it back off the cushion. The step that finds it fallen
+    support; the reference sweep tips it over forward off the cushion. The step that finds it fallen
     is discarded with the reason logged, debug logging off."""
     messages = []
     with pytest.raises(Exception):
@@ -102,8 +102,8 @@ def valleys(f, h, band, depth):
 
 
 def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
-    """The Chapter 3-4 targets the model meets but the rigid pelvis-to-head
-    peaks (`seatcomfort shaker` prints all of them, met or not), with FMPy's own FRFs."""
+    """The Chapter 3-4 targets but the rigid pelvis-to-head peaks (`seatcomfort
+    shaker` prints all of them), with FMPy's own FRFs."""
     loads = thesis["spinal_loads_ch4"]["L3_L4_max"]
     rigid, floor = shake(vibration_fmu, "rigid", sweep)
     assert 6.5 <= peak_hz(floor, rigid["pelvis.acc_z"]) <= 9.0
@@ -113,9 +113,13 @@ def test_sweep_peaks_and_spinal_load_through_fmpy(vibration_fmu, thesis, sweep):
     assert minima
     assert head[np.argmin(np.abs(f - 11.0))] > head[minima[0]], "no rise toward 11-13 Hz"
     assert within_a_factor_two(rigid["spine.L3L4.force_x"].max(), loads["rigid_seat"]["shear_N"])
+    assert -rigid["spine.L3L4.force_z"].min() == pytest.approx(loads["rigid_seat"]["compression_N"], rel=0.25)
+    rigid_floor = floor
     car, floor = shake(vibration_fmu, "standard", sweep)
     for name in ["pelvis.acc_z", "T1.acc_z", "head.acc_z"]:
         assert 3.0 <= peak_hz(floor, car[name]) <= 4.0, name
+        # The car seat's first peak is higher than the rigid seat's (thesis 3.6).
+        assert transmissibility(floor, car[name])[1].max() > transmissibility(rigid_floor, rigid[name])[1].max(), name
     assert 4.0 <= peak_hz(car["pelvis.acc_z"], car["T1.acc_z"]) <= 6.0
     f, head = transmissibility(floor, car["head.acc_z"])
     assert head[f > 6.0].max() < np.interp(2.0, f, head)

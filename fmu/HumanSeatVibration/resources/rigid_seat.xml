@@ -5,4 +5,8 @@
       source="thesis 3.2: seat pan 9.8 deg above horizontal, backrest 7.3 deg behind vertical, no head restraint">
   <Cushion angle_deg="9.8" length_m="0.50"/>
   <Backrest angle_deg="7.3" length_m="0.60"/>
+  <!-- On this upright backrest the upper back curves forward off it, so that the back touches
+       it at the mid thorax (T8-T4) only, as the thesis's model touched it at T9 (thesis 4.4);
+       the angle is calibrated with the occupant's constants (see the model documentation). -->
+  <Posture upper_thoracic_flexion_deg="21.7" source="thesis 4.2.3 and 4.4; calibrated"/>
 </Seat>

@@ -50,4 +50,7 @@
       <Unloading>10 20; 20 70; 40 500</Unloading>
     </Zone>
   </Backrest>
+  <!-- On this reclined backrest the upper back leans back onto it (negative: extension);
+       calibrated with the occupant's constants (see the model documentation). -->
+  <Posture upper_thoracic_flexion_deg="-9.6" source="thesis 4.2.3; calibrated"/>
 </Seat>
