@@ -202,6 +202,9 @@
     <ScalarVariable name="occupant.spine.shear_factor" valueReference="33" description="Factor on the shear stiffness of every spinal joint (multibody)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="10" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="occupant.posture.upper_thoracic_flexion_change" valueReference="34" description="Upper thoracic flexion (T6 to T1) added to the seat data's posture, forward positive (multibody)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="-0.35" max="0.35" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="floor.acc_x" valueReference="101" description="Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)" causality="input" variability="continuous">
       <Real unit="m/s2" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
@@ -497,7 +500,6 @@
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
@@ -511,10 +513,10 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
-      <Unknown index="58"/>
+      <Unknown index="58" dependencies=""/>
       <Unknown index="59"/>
       <Unknown index="60"/>
-      <Unknown index="61" dependencies=""/>
+      <Unknown index="61"/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
@@ -591,6 +593,7 @@
       <Unknown index="135" dependencies=""/>
       <Unknown index="136" dependencies=""/>
       <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -600,7 +603,6 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
-      <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
@@ -694,6 +696,7 @@
       <Unknown index="135"/>
       <Unknown index="136"/>
       <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -207,7 +207,7 @@ macro_rules! variable_table {
     };
 }
 
-const N_VARIABLES: usize = 17 + 24 + 19 + 2 * 7 + 3 * 21;
+const N_VARIABLES: usize = 17 + 25 + 19 + 2 * 7 + 3 * 21;
 
 static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!([
 
@@ -314,6 +314,8 @@ static VARIABLES: [Variable<HumanSeatVibration>; N_VARIABLES] = variable_table!(
         "Factor on the rotational stiffness of the long trunk muscles pelvis-T12/T6/T1 (multibody)", "calibration (seatcomfort calibrate); values in the parameter table"),
     parameter!(33, "occupant.spine.shear_factor", Fixed, "1", [0.1, 10.0], 1.0, config.tissue.spinal_shear,
         "Factor on the shear stiffness of every spinal joint (multibody)", "calibration (seatcomfort calibrate); values in the parameter table"),
+    parameter!(34, "occupant.posture.upper_thoracic_flexion_change", Fixed, "rad", [-0.35, 0.35], 0.0, config.upper_thoracic_flexion_change_rad,
+        "Upper thoracic flexion (T6 to T1) added to the seat data's posture, forward positive (multibody)", "thesis 4.2.3 (posture per seat) and 3.6 (posture changes the transmissibilities)"),
 
     input!(101, "floor.acc_x", "m/s2", floor_acc_x, "Fore-aft acceleration of the floor under the seat, forward positive (multibody occupant)"),
     input!(102, "floor.pitch_acc", "rad/s2", floor_pitch_acc, "Pitch acceleration of the floor about the seat reference point, nose down positive (multibody occupant)"),

@@ -29,6 +29,8 @@ pub struct Configuration {
     /// Foam thickness of the cushion; `None` keeps the seat data's.
     pub cushion_thickness_m: Option<f64>,
     pub backrest_angle_change_rad: f64,
+    /// Upper thoracic flexion added to the seat data's posture (forward positive).
+    pub upper_thoracic_flexion_change_rad: f64,
     /// Spring and damper between seat and floor; `None` is a rigid mounting.
     pub suspension: Option<(f64, f64)>,
     pub gravity_m_per_s2: f64,
@@ -93,6 +95,7 @@ impl Default for Configuration {
             cushion_damping_n_s_per_m: 0.0,
             cushion_thickness_m: None,
             backrest_angle_change_rad: 0.0,
+            upper_thoracic_flexion_change_rad: 0.0,
             suspension: None,
             gravity_m_per_s2: 9.81,
             tissue: TissueFactors::default(),
@@ -412,6 +415,7 @@ impl SeatedOccupant {
         let l = b.length_scale;
         let recline = seat.backrest.angle_deg + config.backrest_angle_change_rad.to_degrees();
         let pan = seat.cushion.angle_deg;
+        let upper_flexion = seat.posture.upper_thoracic_flexion_deg + config.upper_thoracic_flexion_change_rad.to_degrees();
 
         // Pelvis about the hip joint (origin of this construction, moved onto the
         // seat below): lumbosacral joint above and behind, tuberosities below.
@@ -441,7 +445,7 @@ impl SeatedOccupant {
         let mut t1 = 0;
         for (i, lv) in SPINE.iter().enumerate() {
             let lean = if i < 17 { recline } else { recline * (19 - i) as f64 / 3.0 };
-            let tilt = lv.tilt_deg + upper_thoracic_flexion(i, seat.posture.upper_thoracic_flexion_deg) - lean;
+            let tilt = lv.tilt_deg + upper_thoracic_flexion(i, upper_flexion) - lean;
             let axis = up(tilt);
             let height = lv.height_m * l;
             let above = below + height * axis;

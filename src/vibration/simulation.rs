@@ -367,6 +367,22 @@ pub(crate) mod tests {
         }
     }
 
+    /// More upper thoracic flexion takes the upper back off the rigid seat's
+    /// backrest and brings T1 forward; less leans it back on.
+    #[test]
+    fn the_posture_change_bends_the_upper_back_off_or_onto_the_backrest() {
+        let t1_x_and_back_contacts = |change: f64| {
+            let config = Configuration { upper_thoracic_flexion_change_rad: change, ..Configuration::default() };
+            let sim = SeatedVibration::new(&seat("rigid_seat.xml"), &config).unwrap();
+            let system = &sim.occupant.system;
+            let touching = system.contacts.iter().zip(system.penetrations(&sim.y)).filter(|(c, d)| c.surface == 1 && *d > 0.0 && system.bodies[c.body].name.starts_with('T')).count();
+            (system.pose(&sim.y, sim.occupant.t1).position.x, touching)
+        };
+        let (forward, upright, back) = (t1_x_and_back_contacts(0.1), t1_x_and_back_contacts(0.0), t1_x_and_back_contacts(-0.1));
+        assert!(forward.0 > upright.0 + 0.003 && upright.0 > back.0 + 0.003, "T1 at {forward:?}, {upright:?}, {back:?}");
+        assert!(forward.1 < upright.1 && upright.1 <= back.1, "thoracic back contacts {forward:?}, {upright:?}, {back:?}");
+    }
+
     /// Users set these parameters; each corner must settle (a failure here was a
     /// Newton stall on a kink of the contact laws).
     ///
@@ -383,6 +399,8 @@ pub(crate) mod tests {
             Configuration { cushion_stiffness_factor: 0.5, backrest_stiffness_factor: 0.5, suspension: Some((1.0e3, 0.0)), ..d.clone() },
             Configuration { backrest_angle_change_rad: 0.15, cushion_thickness_m: Some(0.06), ..d.clone() },
             Configuration { backrest_angle_change_rad: -0.1, suspension: Some((1.0e4, 5500.0)), ..d.clone() },
+            Configuration { upper_thoracic_flexion_change_rad: 0.35, ..d.clone() },
+            Configuration { upper_thoracic_flexion_change_rad: -0.35, ..d.clone() },
             // Ten times the spinal rotational damping needs a shorter settling step.
             Configuration { tissue: TissueFactors { spinal_rotational_damping: 10.0, ..TissueFactors::default() }, ..d.clone() },
             // Stiff buttocks sit high on the rigid seat, the back on the backrest's top edge.
