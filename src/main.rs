@@ -43,10 +43,12 @@ const USAGE: &str = "usage: seatcomfort <command>
                               wall time (median) and peak memory of the soft-cushion seated solve at MM mm (default 20)
   bench [--steps N]           cost of one fmi2DoStep of the packaged HumanSeatVibration FMU (analytical), and of
                               the 60 s reference sweep through the multibody occupant
-  calibrate [--samples N] [--seed S] [--around F1,F2,...]
+  calibrate [--samples N] [--seed S] [--around F1,F2,...[,P1,P2]]
                               export, then a seeded random search of the multibody occupant's tissue, muscle and spinal
-                              factors (occupant.*_factor) against the Chapter 3-4 targets and 7.3 scores; prints every set
-                              and the best (default 120 samples, seed 7); --around perturbs the given factors only
+                              factors (occupant.*_factor) and of each seat's posture against the Chapter 3-4 targets and
+                              7.3 scores; prints every set and the best (default 120 samples, seed 7); --around perturbs
+                              the given set only: the factors, then optionally the rigid and car seat's upper thoracic
+                              flexion changes P1, P2 (deg, default 0)
   pressure-response [--size MM]
                               the ButtocksPressure FMU's sampled response (seat acceleration +-4 m/s2, tilt +2 deg) against
                               direct solves halfway between the samples, at MM mm (default 25)
@@ -409,16 +411,17 @@ fn bench_multibody(fmu: &Fmu) -> Result<(), String> {
     Ok(())
 }
 
-fn calibrate(samples: usize, seed: u64, around: Option<[f64; calibration::FACTORS.len()]>) -> Result<(), String> {
+fn calibrate(samples: usize, seed: u64, around: Option<calibration::Set>) -> Result<(), String> {
     export(&repository().join("fmu"))?;
     let fmu = Fmu::load(&repository().join("fmu/HumanSeatVibration.fmu"))?;
     let names: Vec<&str> = calibration::FACTORS.iter().map(|(n, _)| n.trim_start_matches("occupant.")).collect();
-    println!("factors: {}", names.join(", "));
+    println!("factors: {}; posture changes (deg): rigid seat, car seat", names.join(", "));
     let line = |c: &calibration::Candidate| {
-        let factors: Vec<String> = c.factors.iter().map(|f| format!("{f:.3}")).collect();
+        let factors: Vec<String> = c.set.factors.iter().map(|f| format!("{f:.3}")).collect();
+        let [rigid, car] = c.set.posture_change_deg;
         let scores: Vec<String> = c.scores.iter().map(|s| format!("{s:.0}")).collect();
         let trend = if c.keeps_suspension_trend() { "kept" } else { "BROKEN" };
-        format!("met {:>2}/{} scores {} ({} beat MADYMO) suspension a_w {:.2}/{:.2} ({trend}) factors {}", c.met, c.targets, scores.join("/"), c.scores_beating_madymo(), c.suspension_a_w[0], c.suspension_a_w[1], factors.join(" "))
+        format!("met {:>2}/{} scores {} ({} beat MADYMO) suspension a_w {:.2}/{:.2} ({trend}) factors {} posture {rigid:.2} {car:.2}", c.met, c.targets, scores.join("/"), c.scores_beating_madymo(), c.suspension_a_w[0], c.suspension_a_w[1], factors.join(" "))
     };
     let found = calibration::search(&fmu, samples, seed, around, |k, result| match result {
         Ok(c) => println!("{k:>4} {}", line(c)),
@@ -456,10 +459,18 @@ fn spread(values: &[f64]) -> (f64, f64, f64) {
 }
 
 /// One factor per calibrated parameter, comma separated, in the order `calibrate` prints them.
-fn factor_list(list: &str) -> Result<[f64; calibration::FACTORS.len()], String> {
-    let factors = list.split(',').map(|f| f.trim().parse::<f64>().map_err(|e| format!("{f}: {e}"))).collect::<Result<Vec<_>, _>>()?;
-    let n = factors.len();
-    factors.try_into().map_err(|_| format!("{n} factors given, {} needed", calibration::FACTORS.len()))
+/// The factors of `calibrate --around`, then optionally the two posture changes.
+fn calibration_set(list: &str) -> Result<calibration::Set, String> {
+    let values = list.split(',').map(|f| f.trim().parse::<f64>().map_err(|e| format!("{f}: {e}"))).collect::<Result<Vec<_>, _>>()?;
+    let n = calibration::FACTORS.len();
+    let (factors, posture) = values.split_at(values.len().min(n));
+    let posture_change_deg = match posture {
+        [] => [0.0; 2],
+        [rigid, car] => [*rigid, *car],
+        _ => return Err(format!("{} values given: {n} factors, then none or both posture changes", values.len())),
+    };
+    let factors = factors.try_into().map_err(|_| format!("{} factors given, {n} needed", factors.len()))?;
+    Ok(calibration::Set { factors, posture_change_deg })
 }
 
 fn option<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
@@ -767,7 +778,7 @@ fn main() -> ExitCode {
             Ok(steps) => bench(steps),
             Err(e) => Err(format!("--steps: {e}")),
         },
-        Some("calibrate") => match (option(&args, "--samples").map_or(Ok(120), str::parse), option(&args, "--seed").map_or(Ok(7), str::parse), option(&args, "--around").map(factor_list).transpose()) {
+        Some("calibrate") => match (option(&args, "--samples").map_or(Ok(120), str::parse), option(&args, "--seed").map_or(Ok(7), str::parse), option(&args, "--around").map(calibration_set).transpose()) {
             (Ok(samples), Ok(seed), Ok(around)) => calibrate(samples, seed, around),
             (_, _, Err(e)) => Err(format!("--around: {e}\n{USAGE}")),
             _ => Err(format!("--samples and --seed take whole numbers\n{USAGE}")),

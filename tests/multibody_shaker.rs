@@ -98,7 +98,7 @@ fn calibration_starts_from_the_shipped_constants() {
     });
     assert_eq!(reported, 1);
     let shipped = &found[0];
-    assert!(shipped.factors.iter().all(|f| *f == 1.0));
+    assert_eq!(shipped.set, calibration::Set::SHIPPED);
     assert_eq!((shipped.met, shipped.targets), (15, 15));
     assert!(shipped.keeps_suspension_trend(), "{:?}", shipped.suspension_a_w);
     let madymo: Vec<f64> = SEATS.iter().flat_map(|s| s.madymo_frequency_score).collect();

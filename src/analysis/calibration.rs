@@ -13,7 +13,10 @@
 //!
 //! The factors are the FMU's `occupant.*_factor` parameters, relative to the
 //! constants in the model's parameter table, so a search from the current
-//! constants can be rerun and its result read as corrections to them.
+//! constants can be rerun and its result read as corrections to them. The
+//! seats' postures are searched too, as the upper thoracic flexion added to
+//! each seat file's (`occupant.posture.upper_thoracic_flexion_change`, in
+//! degrees here), since the thesis set its model's posture per seat (§4.2.3).
 
 use super::parallel;
 use super::validation::{self, SEATS, TABLE_6_2};
@@ -40,10 +43,53 @@ pub const FACTORS: [(&str, (f64, f64)); 13] = [
 /// Spread (natural log) of a perturbation around a good set.
 const PERTURBATION: f64 = 0.15;
 
+/// Range and perturbation spread of each seat's posture change, degrees.
+pub const POSTURE_CHANGE_DEG: (f64, f64) = (-10.0, 10.0);
+const POSTURE_PERTURBATION_DEG: f64 = 1.5;
+
+const POSTURE: &str = "occupant.posture.upper_thoracic_flexion_change";
+
+/// A point of the search: the factors in the order of [`FACTORS`] and the
+/// posture change of each seat of [`SEATS`] (rigid, car seat).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Set {
+    pub factors: [f64; FACTORS.len()],
+    pub posture_change_deg: [f64; 2],
+}
+
+impl Set {
+    /// The model as shipped.
+    pub const SHIPPED: Set = Set { factors: [1.0; FACTORS.len()], posture_change_deg: [0.0; 2] };
+
+    /// Log-uniform factors and uniform posture changes over their ranges.
+    fn explore(rng: &mut Rng) -> Set {
+        let mut within = |(lo, hi): (f64, f64)| lo + 0.5 * (rng.uniform() + 1.0) * (hi - lo);
+        let factors = FACTORS.map(|(_, (lo, hi))| within((lo.ln(), hi.ln())).exp());
+        Set { factors, posture_change_deg: [(); 2].map(|_| within(POSTURE_CHANGE_DEG)) }
+    }
+
+    /// A uniform perturbation with the spreads above, kept in the ranges.
+    fn perturbed(&self, rng: &mut Rng) -> Set {
+        let mut step = |spread: f64| spread * rng.uniform() * 3f64.sqrt();
+        let factors = std::array::from_fn(|i| {
+            let (lo, hi) = FACTORS[i].1;
+            (self.factors[i] * step(PERTURBATION).exp()).clamp(lo, hi)
+        });
+        let (lo, hi) = POSTURE_CHANGE_DEG;
+        Set { factors, posture_change_deg: self.posture_change_deg.map(|p| (p + step(POSTURE_PERTURBATION_DEG)).clamp(lo, hi)) }
+    }
+
+    /// The FMU parameters of this set on seat `seat` (an index into [`SEATS`]).
+    fn parameters(&self, seat: usize) -> Vec<(&'static str, f64)> {
+        let factors = FACTORS.iter().zip(self.factors).map(|((name, _), f)| (*name, f));
+        factors.chain(std::iter::once((POSTURE, self.posture_change_deg[seat].to_radians()))).collect()
+    }
+}
+
 /// One evaluated parameter set.
 #[derive(Clone, Debug)]
 pub struct Candidate {
-    pub factors: [f64; FACTORS.len()],
+    pub set: Set,
     /// Targets of [`validation::checks`] met, of all.
     pub met: usize,
     pub targets: usize,
@@ -76,11 +122,10 @@ impl Candidate {
 }
 
 /// The shaker runs on both seats and the a_w of the two suspension variants
-/// for `factors`, each run in its own FMU instance, two at a time.
-pub fn evaluate(fmu: &Fmu, factors: [f64; FACTORS.len()]) -> Result<Candidate, String> {
-    let parameters: Vec<(&str, f64)> = FACTORS.iter().zip(factors).map(|((name, _), f)| (*name, f)).collect();
+/// (on the car seat) for `set`, each run in its own FMU instance, two at a time.
+pub fn evaluate(fmu: &Fmu, set: Set) -> Result<Candidate, String> {
     let jobs = parallel::default_jobs();
-    let shake = |i: usize| validation::shake_multibody(fmu, &SEATS[i], &parameters).map_err(|e| format!("{} seat sweep: {e}", SEATS[i].name));
+    let shake = |i: usize| validation::shake_multibody(fmu, &SEATS[i], &set.parameters(i)).map_err(|e| format!("{} seat sweep: {e}", SEATS[i].name));
     let mut shaken = parallel::map(SEATS.len(), jobs, shake).into_iter();
     let (rigid, car) = (shaken.next().expect("rigid seat")?, shaken.next().expect("car seat")?);
     let checks = validation::checks(&rigid, &car);
@@ -88,12 +133,12 @@ pub fn evaluate(fmu: &Fmu, factors: [f64; FACTORS.len()]) -> Result<Candidate, S
     let [d, e, f] = car.frequency_scores(&SEATS[1]);
     let a_w = |name: &str| -> Result<f64, String> {
         let variant = TABLE_6_2.iter().find(|v| v.name == name).ok_or_else(|| format!("no Table 6.2 variant {name}"))?;
-        Ok(validation::comfort_of_variant_with(fmu, variant, &parameters).map_err(|e| format!("Table 6.2 {name}: {e}"))?[0])
+        Ok(validation::comfort_of_variant_with(fmu, variant, &set.parameters(1)).map_err(|e| format!("Table 6.2 {name}: {e}"))?[0])
     };
     let suspension = ["Reference", "Suspensionk10-"];
     let suspension_a_w = parallel::map(suspension.len(), jobs, |i| a_w(suspension[i])).into_iter().collect::<Result<Vec<_>, _>>()?;
     Ok(Candidate {
-        factors,
+        set,
         met: checks.iter().filter(|c| c.met).count(),
         targets: checks.len(),
         scores: [a, b, c, d, e, f],
@@ -101,29 +146,24 @@ pub fn evaluate(fmu: &Fmu, factors: [f64; FACTORS.len()]) -> Result<Candidate, S
     })
 }
 
-/// `samples` sets from `seed`, `around` first (`None`: the current
-/// constants, all factors 1, and the ranges explored too); `report` sees each
-/// evaluated set (a set whose run fails is reported and skipped). Returns the
-/// sets, best first.
-pub fn search(fmu: &Fmu, samples: usize, seed: u64, around: Option<[f64; FACTORS.len()]>, mut report: impl FnMut(usize, &Result<Candidate, String>)) -> Vec<Candidate> {
+/// `samples` sets from `seed`, `around` first (`None`: the model as shipped,
+/// and the ranges explored too); `report` sees each evaluated set (a set
+/// whose run fails is reported and skipped). Returns the sets, best first.
+pub fn search(fmu: &Fmu, samples: usize, seed: u64, around: Option<Set>, mut report: impl FnMut(usize, &Result<Candidate, String>)) -> Vec<Candidate> {
     let mut rng = Rng::new(seed);
     let mut found: Vec<Candidate> = Vec::new();
-    let start = around.unwrap_or([1.0; FACTORS.len()]);
+    let start = around.unwrap_or(Set::SHIPPED);
     let explored = if around.is_some() { 0 } else { samples / 2 };
     for k in 0..samples {
-        let factors = if k == 0 {
+        let set = if k == 0 {
             start
         } else if k < explored || (found.is_empty() && around.is_none()) {
-            FACTORS.map(|(_, (lo, hi))| (lo.ln() + 0.5 * (rng.uniform() + 1.0) * (hi / lo).ln()).exp())
+            Set::explore(&mut rng)
         } else {
             // The two best sets so far, or the start while none ran.
-            let base = found.get((k % 2).min(found.len().saturating_sub(1))).map_or(start, |c| c.factors);
-            std::array::from_fn(|i| {
-                let (lo, hi) = FACTORS[i].1;
-                (base[i] * (PERTURBATION * rng.uniform() * 3f64.sqrt()).exp()).clamp(lo, hi)
-            })
+            found.get((k % 2).min(found.len().saturating_sub(1))).map_or(start, |c| c.set).perturbed(&mut rng)
         };
-        let result = evaluate(fmu, factors);
+        let result = evaluate(fmu, set);
         report(k, &result);
         if let Ok(candidate) = result {
             found.push(candidate);
@@ -131,4 +171,26 @@ pub fn search(fmu: &Fmu, samples: usize, seed: u64, around: Option<[f64; FACTORS
         }
     }
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn explored_and_perturbed_sets_stay_in_their_ranges_and_each_seat_gets_its_posture() {
+        let mut rng = Rng::new(3);
+        let edge = Set { factors: FACTORS.map(|(_, (_, hi))| hi), posture_change_deg: [POSTURE_CHANGE_DEG.1, POSTURE_CHANGE_DEG.0] };
+        let (lo, hi) = POSTURE_CHANGE_DEG;
+        for _ in 0..200 {
+            for set in [Set::explore(&mut rng), edge.perturbed(&mut rng), Set::SHIPPED.perturbed(&mut rng)] {
+                assert!(set.factors.iter().zip(FACTORS).all(|(f, (_, (lo, hi)))| (lo..=hi).contains(f)), "{set:?}");
+                assert!(set.posture_change_deg.iter().all(|p| (lo..=hi).contains(p)), "{set:?}");
+            }
+        }
+        let leaning = Set { posture_change_deg: [2.0, -3.0], ..Set::SHIPPED };
+        assert_eq!(leaning.parameters(0).len(), FACTORS.len() + 1);
+        assert_eq!(leaning.parameters(0).last(), Some(&(POSTURE, 2f64.to_radians())));
+        assert_eq!(leaning.parameters(1).last(), Some(&(POSTURE, -3f64.to_radians())));
+    }
 }
