@@ -117,7 +117,7 @@ impl Configuration {
 #[derive(Clone, Copy)]
 struct Region {
     /// Axial (compression) and shear stiffness, N/m: axial from Kitazaki &
-    /// Griffin (1997); shear calibrated to 0.510 of the excised segments' of
+    /// Griffin (1997); shear calibrated to 0.508 of the excised segments' of
     /// Berkson et al. (1979) and Moroney et al. (1988), as each body carries its
     /// whole slice of trunk, soft tissue too, rigidly on its vertebra.
     axial: f64,
@@ -139,34 +139,34 @@ struct Region {
 
 const LUMBAR: Region = Region {
     axial: 1.5e6,
-    shear: 6.119e4,
-    bending: 204.1,
-    muscle: 562.3,
+    shear: 6.098e4,
+    bending: 203.4,
+    muscle: 589.7,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.6577,
+    rotational_damping: 0.6459,
     back_depth: 0.075,
     mass_ahead: 0.04,
 };
 const THORACIC: Region = Region {
     axial: 2.1e6,
-    shear: 6.119e4,
-    bending: 340.1,
+    shear: 6.098e4,
+    bending: 339.0,
     muscle: 123.0,
     axial_damping: 600.0,
     shear_damping: 300.0,
-    rotational_damping: 0.6577,
+    rotational_damping: 0.6459,
     back_depth: 0.07,
     mass_ahead: 0.05,
 };
 const CERVICAL: Region = Region {
     axial: 0.6e6,
-    shear: 2.550e4,
-    bending: 67.98,
-    muscle: 11.80,
+    shear: 2.541e4,
+    bending: 67.76,
+    muscle: 11.96,
     axial_damping: 150.0,
     shear_damping: 80.0,
-    rotational_damping: 0.1081,
+    rotational_damping: 0.1062,
     back_depth: 0.05,
     mass_ahead: 0.0,
 };
@@ -285,9 +285,9 @@ fn tissues(f: &TissueFactors) -> Vec<Tissue> {
         damping_n_s_per_m3: damping,
     };
     vec![
-        tissue("buttocks", 1691.0 * f.buttocks_stiffness, 0.004488 * f.buttocks_depth_scale, 1433.0 * f.buttocks_damping),
+        tissue("buttocks", 1767.0 * f.buttocks_stiffness, 0.004433 * f.buttocks_depth_scale, 1383.0 * f.buttocks_damping),
         tissue("thigh", 400.0, 0.006, 10000.0),
-        tissue("back", 219.1 * f.back_stiffness, 0.008, 4000.0),
+        tissue("back", 227.5 * f.back_stiffness, 0.008, 4000.0),
         tissue("head", 300.0, 0.005, 2000.0),
         tissue("heel", 2000.0, 0.004, 20000.0),
     ]
@@ -305,19 +305,19 @@ const HIP: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const KNEE: ([f64; 3], [f64; 3]) = ([2.0e5, 2.0e5, 10.0], [500.0, 500.0, 2.0]);
 const SHOULDER: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 5.0], [200.0, 200.0, 1.0]);
 const ELBOW: ([f64; 3], [f64; 3]) = ([1.0e5, 1.0e5, 2.0], [200.0, 200.0, 0.5]);
-const HAND_ON_LAP_N_PER_M: f64 = 7.480e3;
+const HAND_ON_LAP_N_PER_M: f64 = 7.395e3;
 const HAND_ON_LAP_DAMPING_N_S_PER_M: f64 = 50.0;
 /// Viscous resistance of the trunk's soft tissue between pelvis and the lower,
 /// mid and upper thorax (no stiffness: the spine carries the static load);
 /// calibrated with the soft-tissue and muscle constants against the Chapter
 /// 3-4 targets (`seatcomfort calibrate`, the model documentation's table).
-const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 29.83;
+const TRUNK_TISSUE_DAMPING_N_S_PER_M: f64 = 30.58;
 /// Rotational reflex stiffness of the long trunk muscles (erector spinae,
 /// abdominals) between pelvis and the lower, mid and upper thorax. They span
 /// many levels at once: the joints' own stiffnesses act in series, and on
 /// their own they hold the trunk, an inverted pendulum on the pelvis, only
 /// while it leans on the backrest. Calibrated as above.
-const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 12.7;
+const TRUNK_MUSCLE_N_M_PER_RAD: f64 = 12.1;
 /// A suspension's guidance: stiff in surge and pitch (a translational joint, §2.2).
 const GUIDANCE: (f64, f64) = (1.0e6, 1.0e5);
 /// Friction coefficient of cotton on the seat cover, mean of thesis Table 2.1.

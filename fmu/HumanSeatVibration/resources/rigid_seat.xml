@@ -8,5 +8,5 @@
   <!-- On this upright backrest the upper back curves forward off it, so that the back touches
        it at the mid thorax (T8-T4) only, as the thesis's model touched it at T9 (thesis 4.4);
        the angle is calibrated with the occupant's constants (see the model documentation). -->
-  <Posture upper_thoracic_flexion_deg="21.7" source="thesis 4.2.3 and 4.4; calibrated"/>
+  <Posture upper_thoracic_flexion_deg="19.6" source="thesis 4.2.3 and 4.4; calibrated"/>
 </Seat>

@@ -52,5 +52,5 @@
   </Backrest>
   <!-- On this reclined backrest the upper back leans back onto it (negative: extension);
        calibrated with the occupant's constants (see the model documentation). -->
-  <Posture upper_thoracic_flexion_deg="-9.6" source="thesis 4.2.3; calibrated"/>
+  <Posture upper_thoracic_flexion_deg="-10.0" source="thesis 4.2.3; calibrated"/>
 </Seat>
