@@ -131,6 +131,7 @@ pub fn evaluate(fmu: &Fmu, set: Set) -> Result<Candidate, String> {
     let checks = validation::checks(&rigid, &car);
     let [a, b, c] = rigid.frequency_scores(&SEATS[0]);
     let [d, e, f] = car.frequency_scores(&SEATS[1]);
+    // Table 6.2's variants are of the car seat, so they take its posture.
     let a_w = |name: &str| -> Result<f64, String> {
         let variant = TABLE_6_2.iter().find(|v| v.name == name).ok_or_else(|| format!("no Table 6.2 variant {name}"))?;
         Ok(validation::comfort_of_variant_with(fmu, variant, &set.parameters(1)).map_err(|e| format!("Table 6.2 {name}: {e}"))?[0])
