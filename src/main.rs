@@ -458,8 +458,8 @@ fn spread(values: &[f64]) -> (f64, f64, f64) {
     (sorted[sorted.len() / 2], sorted[0], sorted[sorted.len() - 1])
 }
 
-/// One factor per calibrated parameter, comma separated, in the order `calibrate` prints them.
-/// The factors of `calibrate --around`, then optionally the two posture changes.
+/// `calibrate --around`: one factor per calibrated parameter, comma separated, in the order
+/// `calibrate` prints them, then optionally the rigid and car seat's posture changes (deg).
 fn calibration_set(list: &str) -> Result<calibration::Set, String> {
     let values = list.split(',').map(|f| f.trim().parse::<f64>().map_err(|e| format!("{f}: {e}"))).collect::<Result<Vec<_>, _>>()?;
     let n = calibration::FACTORS.len();
